@@ -47,6 +47,7 @@ arm:
   home: [0.0, 0.5, 1.8, 0.0, 0.84, 0.0]        # tool pointing down, 0.39 m ahead of the mount
   max_joint_velocity: [1.5, 1.5, 1.5, 2.0, 2.0, 2.0]
   start: [0.0, -0.6, 2.6, 0.0, 1.2, 0.0]       # folded back over the trunk when switched on
+  survey: [0.0, -0.6, 2.6, 0.0, 1.2, 0.0]      # the same: out of the overhead camera's view
   tcp_frame: tcp
 gripper:
   type: two_finger

@@ -24,9 +24,9 @@ features:                         # 1 right-far, 2 left-far, 3 left-near, 4 righ
 targets: {}                       # each feature's spot on the spread cloth
 tolerance: 0.03
 camera: {position: [0.0, 0.0, 1.48], look_at: [0.0, 0.0, 0.28], fov_deg: 60, resolution: [640, 480], rate_hz: 30}
-robot_start: {position: [-0.25, -0.75], yaw: 1.5708}    # facing the table, 0.10 m from it, before the left end
+robot_start: {position: [-0.25, -0.70], yaw: 1.5708}    # facing the table, 0.05 m from it, before the left end
 robot_start_for:
-  husky_xarm6: {position: [-0.25, -1.01], yaw: 1.5708}  # longer base, same clearance
-safe_distance: 0.10
+  husky_xarm6: {position: [-0.25, -0.96], yaw: 1.5708}  # longer base, same clearance
+safe_distance: 0.05
 max_time: 120
 seed: 0

@@ -4,17 +4,26 @@
 # end (features 2 and 3) is displaced much further than in condition 1: the paper reports
 # an initial stacked error of 0.524 m. Features 1 and 4 stay and must be kept there.
 # Units: m, s, rad. World frame: z up, origin on the ground below the table centre.
-description: deformation control, condition 2 (large displacement, stacked error about 0.52 m)
+#
+# The displacement is a swing, not a push: a push of the left end inwards bunches the
+# simulated cloth into folds that one grasp cannot undo (a local minimum, which the paper's
+# assumption 3 rules out). So the cloth lies closer to the robot than in condition 1 and the
+# hidden helper swings its left end about 60 degrees away from the robot while its other
+# hand holds the right end: the cloth bends with no marker folded under, and the robot
+# stands 5 cm from the table so that the arm reaches feature 3 where the swing left it.
+description: deformation control, condition 2 (large displacement, stacked error about 0.5 m)
 table: {size: [1.2, 0.8], height: 0.28, position: [0.0, 0.0], yaw: 0.0, friction: 1.0}
 cloth:
   size: [0.72, 0.35]
   resolution: [25, 12]            # 3 cm cells
-  mass: 0.3
+  mass: 0.6                       # kg, as in condition 1
   friction: 1.0                   # high: parts far from the grasp barely move, as in the paper
-  pose: {position: [0.0, -0.05], yaw: 0.0}   # spread cloth (the targets), 0.175 m from the near edge
+  pose: {position: [0.0, -0.21], yaw: 0.0}   # spread cloth (the targets), 0.015 m from the near edge
   initial:
-    # the hidden helper takes the whole left edge, pushes it inwards and towards the robot
-    - {grasp: [0.0, 0.5], radius: 0.18, move: [0.33, -0.17], lift: 0.03, duration: 2.0}
+    # the helper takes the whole left edge, moves it inwards and away from the robot and
+    # turns it clockwise, holding the right end (uv 1, 0.5) still meanwhile
+    - {grasp: [0.0, 0.5], radius: 0.18, move: [0.28, 0.26], turn: -1.0, duration: 3.0,
+       pin: [[1.0, 0.5]], pin_radius: 0.2}
   settle_time: 3.0
 features:                         # 1 right-far, 2 left-far, 3 left-near, 4 right-near
   - {id: 1, uv: [0.94, 0.9], marker: 1}
@@ -24,9 +33,9 @@ features:                         # 1 right-far, 2 left-far, 3 left-near, 4 righ
 targets: {}                       # each feature's spot on the spread cloth
 tolerance: 0.03
 camera: {position: [0.0, 0.0, 1.48], look_at: [0.0, 0.0, 0.28], fov_deg: 60, resolution: [640, 480], rate_hz: 30}
-robot_start: {position: [-0.2, -0.75], yaw: 1.5708}     # facing the table, 0.10 m from it, before the left end
+robot_start: {position: [-0.1, -0.70], yaw: 1.5708}     # facing the table, 0.05 m from it, right of the left end
 robot_start_for:
-  husky_xarm6: {position: [-0.2, -1.01], yaw: 1.5708}   # longer base, same clearance
-safe_distance: 0.10
+  husky_xarm6: {position: [-0.1, -0.96], yaw: 1.5708}   # longer base, same clearance
+safe_distance: 0.05
 max_time: 120
 seed: 0

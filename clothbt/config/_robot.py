@@ -73,6 +73,11 @@ class ArmConfig(StrictModel):
     start: list[float] | None = Field(
         default=None, description="rad, angles when the robot is switched on; default: home"
     )
+    survey: list[float] | None = Field(
+        default=None,
+        description="rad, angles that keep the arm out of the overhead camera's view while the "
+        "robot looks at the cloth; default: home",
+    )
     tcp_frame: str = Field(description="URDF link whose frame (plus tcp_offset) is the tool point")
     tcp_offset: Pose3D = Field(default_factory=Pose3D, description="tool point in tcp_frame")
 
@@ -81,11 +86,15 @@ class ArmConfig(StrictModel):
         n = len(self.joints)
         if len(set(self.joints)) != n:
             raise ValueError("joint names must be unique")
-        for field in ("home", "max_joint_velocity", "start"):
+        for field in ("home", "max_joint_velocity", "start", "survey"):
             if getattr(self, field) is not None and len(getattr(self, field)) != n:
                 got = len(getattr(self, field))
                 raise ValueError(f"'{field}' needs one value per joint ({n}), got {got}")
         return self
+
+    def survey_angles(self) -> list[float]:
+        """rad, joint angles for looking at the cloth with the arm out of the way."""
+        return list(self.survey) if self.survey is not None else list(self.home)
 
     def start_angles(self) -> list[float]:
         """rad, joint angles at power-on."""

@@ -60,11 +60,16 @@ class ClothPhysics(StrictModel):
 class Perturbation(StrictModel):
     """A hidden helper gripper grasps the cloth at `grasp` (uv), holding every vertex
     within `radius`, and moves it by `move` (dx, dy in m, world frame) over `duration` s,
-    rising up to `lift` m half way and back down, then lets go."""
+    turning the held part by `turn` about the grasp point (yaw, rad, counter-clockwise seen
+    from above), rising up to `lift` m half way and back down, then lets go. Cloth within
+    `pin_radius` of each `pin` point (uv) is held where it lies meanwhile (a second hand)."""
 
     grasp: UV
     move: Vec2
     lift: NonNegativeFloat = 0.0
+    turn: float = Field(default=0.0, description="rad, yaw of the held part about the grasp point")
+    pin: list[UV] = Field(default_factory=list, description="uv points held still during the move")
+    pin_radius: PositiveFloat = Field(default=0.05, description="m, cloth held around each pin")
     duration: PositiveFloat = 2.0
     radius: PositiveFloat = Field(
         default=0.02, description="m, cloth held within this distance of the grasp point"

@@ -12,12 +12,14 @@ from .initialize_whole_robot_system import InitializeWholeRobotSystem
 from .is_cloth_flattened import IsClothFlattened
 from .locate_feature import LocateFeature
 from .move_end_effector_and_check import MoveEndEffectorAndCheck
+from .select_grasp_feature import SelectGraspFeature
 from .stop_robot import ReleaseCloth, StopRobot
 from .walk_to_feature_point import WalkToFeaturePoint
 
 TASK_NODES = [
     InitializeWholeRobotSystem, WalkToFeaturePoint, MoveEndEffectorAndCheck,
-    DeformationControl, IsClothFlattened, LocateFeature, ReleaseCloth, StopRobot,
+    DeformationControl, IsClothFlattened, LocateFeature, SelectGraspFeature, ReleaseCloth,
+    StopRobot,
 ]  # fmt: skip
 
 
@@ -29,6 +31,7 @@ def register_task_nodes(factory) -> None:
 
 __all__ = [
     "TASK_NODES", "DeformationControl", "InitializeWholeRobotSystem", "IsClothFlattened",
-    "LocateFeature", "MoveEndEffectorAndCheck", "NoRobotError", "ReleaseCloth", "StopRobot",
+    "LocateFeature", "MoveEndEffectorAndCheck", "NoRobotError", "ReleaseCloth",
+    "SelectGraspFeature", "StopRobot",
     "TaskContext", "TaskLog", "TaskNode", "WalkToFeaturePoint", "register_task_nodes",
 ]  # fmt: skip

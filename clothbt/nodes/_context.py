@@ -11,8 +11,10 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ._feature_memory import RememberingFeatureSensor
+
 if TYPE_CHECKING:
-    from ..adapters import Arm, Clock, FeatureFrame, FeatureSensor, Gripper, MobileBase
+    from ..adapters import Arm, Clock, FeatureFrame, Gripper, MobileBase
 
 
 @dataclass
@@ -45,7 +47,8 @@ class HeldFeature:
 class TaskContext:
     """The robot, its sensors and the task's geometry, for one run.
 
-    base, arm, gripper, features, clock: the adapter Protocols (sim or hardware).
+    base, arm, gripper, features, clock: the adapter Protocols (sim or hardware); features
+    is wrapped in a `RememberingFeatureSensor` (where each feature was last seen).
     robot, scene: the validated configuration (`clothbt.config`).
     targets: feature id -> (2,) m, target xy in the world frame.
     table_height: m, height of the table top in the world frame.
@@ -58,7 +61,7 @@ class TaskContext:
     base: MobileBase
     arm: Arm
     gripper: Gripper
-    features: FeatureSensor
+    features: RememberingFeatureSensor  # a FeatureSensor given here is wrapped in one
     clock: Clock
     robot: Any
     scene: Any
@@ -74,6 +77,10 @@ class TaskContext:
     log: TaskLog = field(default_factory=TaskLog)
     held: HeldFeature | None = None  # set by a successful grasp, cleared on release
     extras: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.features, RememberingFeatureSensor):
+            self.features = RememberingFeatureSensor(self.features)
 
     def feature_ids(self) -> list[int]:
         return sorted(self.targets)

@@ -19,18 +19,20 @@ STACKED_TOLERANCE_HELP = (
 class DeformationControl(TaskNode, StatefulActionNode):
     """The paper's deformation controller on the grasped cloth: the end-effector velocity
     u = J^+ K (y* - y) through a Broyden-updated deformation Jacobian J (identity per
-    feature at start), realised by the arm through the IK QP. With `cbf` a control-barrier
-    filter keeps every controlled feature on the table top.
+    feature at start, or a diminishing-rigidity prior with `rigidity_length`), realised by
+    the arm through the IK QP. With `cbf` a control-barrier filter keeps every controlled
+    feature on the table top.
 
     y stacks the xy of `features`. J is updated from the measured displacements once the
-    gripper has moved `min_step` since the last update (smaller steps are noise). A frame in
-    which a controlled feature is not visible holds the gripper still.
+    gripper has moved `min_step` since the last update (smaller steps are noise). A feature
+    hidden from the camera (the arm passes over markers) is predicted from its last
+    sighting; a frame in which one cannot be known holds the gripper still.
 
     SUCCESS when every controlled feature is within `tolerance` of its target, or when the
     error stops decreasing below `stacked_tolerance` (converged). FAILURE after `timeout` s,
     on stagnation (the stacked error improved by less than `min_progress` over
     `stagnation_window` s: a local minimum), when the gripper no longer holds the cloth, or
-    when the features stay unknown for 3 `hold_last_s`.
+    when a controlled feature stays unknown for `blind_timeout` s.
     """
 
     @classmethod
@@ -46,6 +48,13 @@ class DeformationControl(TaskNode, StatefulActionNode):
             ),
             InputPort("gain", float, 3.5, "K, 1/s"),
             InputPort("alpha", float, 0.1, "Broyden update rate in (0, 1]"),
+            InputPort(
+                "rigidity_length",
+                float,
+                0.0,
+                "m; > 0 starts J from the diminishing-rigidity prior exp(-distance/length) "
+                "(0: from the identity, as the paper)",
+            ),
             InputPort("tolerance", float, 0.0, "m per feature; 0: the scene's tolerance"),
             InputPort("stacked_tolerance", float, 0.0, STACKED_TOLERANCE_HELP),
             InputPort("timeout", float, 60.0, "s"),
@@ -53,7 +62,18 @@ class DeformationControl(TaskNode, StatefulActionNode):
             InputPort("cbf", bool, False, "keep the features on the table (barrier filter)"),
             InputPort("lift", float, 0.01, "m the grasped point is raised while dragging"),
             InputPort("min_step", float, 0.002, "m of gripper motion per Jacobian update"),
-            InputPort("hold_last_s", float, 2.0, "s a hidden feature keeps its last position"),
+            InputPort(
+                "hold_last_s",
+                float,
+                30.0,
+                "s a hidden feature is predicted from its last sighting through the Jacobian",
+            ),
+            InputPort(
+                "blind_timeout",
+                float,
+                5.0,
+                "s a controlled feature may stay unknown (the gripper held still) before FAILURE",
+            ),
             InputPort("stagnation_window", float, 6.0, "s"),
             InputPort("min_progress", float, 0.003, "m of error decrease per window"),
             OutputPort("final_error", float, description="m, stacked error at the end"),
@@ -73,7 +93,12 @@ class DeformationControl(TaskNode, StatefulActionNode):
             raise ValueError(f"features {unknown or self._ids} are not features of the scene")
         self._y_star = np.concatenate([task.targets[f] for f in self._ids])
         n_task = 2 * len(self._ids)
-        self._jacobian = BroydenJacobian(n_task, 2, alpha=self.get_input("alpha"), min_step=0.0)
+        self._motion = TcpMotion(task)
+        tcp = self._motion.tcp_position()
+        self._grasped = self._grasped_feature(tcp)
+        self._jacobian = BroydenJacobian(
+            n_task, 2, alpha=self.get_input("alpha"), min_step=0.0, J0=self._initial_jacobian(tcp)
+        )
         gain, speed = self.get_input("gain"), self.get_input("max_speed")
         if self.get_input("cbf"):
             self._controller = TableBarrierDeformationController(
@@ -84,11 +109,14 @@ class DeformationControl(TaskNode, StatefulActionNode):
         self._tolerance = self.get_input("tolerance") or task.scene.tolerance
         self._stacked_tolerance = self.get_input("stacked_tolerance")
         self._min_step = self.get_input("min_step")
-        self._motion = TcpMotion(task)
-        tcp = self._motion.tcp_position()
         self._hold_z = max(tcp[2], task.table_height) + self.get_input("lift")
-        self._grasped = self._grasped_feature(tcp)
-        self._last_seen: dict[int, tuple[np.ndarray, float]] = {}
+        # feature id -> (xy, time, tcp xy) of its last sighting; seeded from sightings
+        # before this node started (the arm may hide a marker from the start)
+        self._last_seen: dict[int, tuple[np.ndarray, float, np.ndarray]] = {}
+        for fid in self._ids:
+            seen = task.features.last_seen(fid)
+            if seen is not None:
+                self._last_seen[fid] = (seen[0], seen[1], tcp[:2].copy())
         self._hold_last = self.get_input("hold_last_s")
         self._blind_since: float | None = None
         held = task.held
@@ -110,9 +138,9 @@ class DeformationControl(TaskNode, StatefulActionNode):
 
         The grasped feature, when the gripper hides it from the camera, moves with the
         gripper (fixed-point contact): its position is its last measurement plus the
-        gripper's displacement since then. Another hidden feature keeps its last
-        measurement for `hold_last_s` (far features move little); after that, or if it was
-        never seen, the frame is unusable.
+        gripper's displacement since then. Another hidden feature is predicted from its
+        last sighting through J (its rows: how it follows the gripper) for `hold_last_s`;
+        after that, or if it was never seen, the frame is unusable.
         """
         frame = self.task.features.features()
         now = self.clock.now()
@@ -121,14 +149,16 @@ class DeformationControl(TaskNode, StatefulActionNode):
             index = int(np.flatnonzero(frame.ids == fid)[0])
             if frame.visible[index]:
                 xy = frame.xyz[index, :2].copy()
-                self._last_seen[fid] = (xy, now)
+                self._last_seen[fid] = (xy, now, tcp[:2].copy())
                 if fid == self._grasped:
                     self._grasped_seen = (xy.copy(), tcp[:2].copy())
             elif fid == self._grasped and self._grasped_seen is not None:
                 seen_xy, seen_tcp = self._grasped_seen
                 xy = seen_xy + (tcp[:2] - seen_tcp)
             elif fid in self._last_seen and now - self._last_seen[fid][1] <= self._hold_last:
-                xy = self._last_seen[fid][0]
+                seen_xy, _, seen_tcp = self._last_seen[fid]
+                block = self._jacobian.J[2 * len(rows) : 2 * len(rows) + 2]
+                xy = seen_xy + block @ (tcp[:2] - seen_tcp)
             else:
                 return None
             rows.append(xy)
@@ -148,7 +178,7 @@ class DeformationControl(TaskNode, StatefulActionNode):
             self._reference = None
             if self._blind_since is None:
                 self._blind_since = now
-            elif now - self._blind_since > 3.0 * self._hold_last:
+            elif now - self._blind_since > self.get_input("blind_timeout"):
                 return self._finish(NodeStatus.FAILURE, "controlled features not visible")
             return NodeStatus.RUNNING
         self._blind_since = None
@@ -171,6 +201,28 @@ class DeformationControl(TaskNode, StatefulActionNode):
         u = self._controller.command(y, self._y_star)
         self._motion.move_with(np.array([u[0], u[1], 2.0 * (self._hold_z - tcp[2])]))
         return NodeStatus.RUNNING
+
+    def _initial_jacobian(self, tcp: np.ndarray) -> np.ndarray | None:
+        """None (the identity) unless a rigidity length is set; then the prior from where
+        the features are now (the held one at the gripper, a hidden one where it was last
+        seen, or at its target if never)."""
+        from ..control.deformation import diminishing_rigidity
+
+        length = self.get_input("rigidity_length")
+        if length <= 0.0:
+            return None
+        frame = self.task.features.features()
+        rows = []
+        for fid in self._ids:
+            index = int(np.flatnonzero(frame.ids == fid)[0])
+            if fid == self._grasped:
+                rows.append(tcp[:2])
+            elif frame.visible[index]:
+                rows.append(frame.xyz[index, :2])
+            else:
+                seen = self.task.features.last_seen(fid)
+                rows.append(seen[0] if seen is not None else self.task.targets[fid])
+        return diminishing_rigidity(np.array(rows), tcp[:2], length)
 
     def _grasped_feature(self, tcp: np.ndarray) -> int:
         """The controlled feature held by the gripper: the port, else the grasp's, else the

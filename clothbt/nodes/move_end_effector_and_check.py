@@ -11,13 +11,15 @@ from ._task_node import TaskNode
 from ._tcp_motion import TcpMotion
 
 _APPROACH, _DESCEND, _CLOSE, _CHECK = "approach", "descend", "close", "check"
+MIN_CHECK_DISTANCE = 0.01  # m: well above the marker noise (about 2 mm), so a follow shows
 
 
 class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
     """Approach above the grasp point (`grasp_offset` beside the feature, towards the arm),
-    descend to the perceived table height, close the gripper, move horizontally by
-    `check_distance` and check, within `check_period`, that the closest feature moved with
-    the gripper (at least `follow_ratio` of the gripper's motion).
+    descend to the perceived table height, close the gripper, move horizontally towards the
+    feature's target by `check_distance` (less when the feature is nearer it) and check,
+    within `check_period`, that the feature moved with the gripper (at least
+    `follow_ratio` of the gripper's motion).
 
     The table height is perceived with Gaussian noise (`height_noise`), so a grasp can close
     above the cloth and miss. On a miss the gripper opens, a uniformly distributed vertical
@@ -107,13 +109,15 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
         self._feature = fid
         index = int(np.flatnonzero(frame.ids == fid)[0])
         self._feature_start = frame.xyz[index, :2].copy() if frame.visible[index] else None
-        direction = task.targets[fid] - self._grasp[:2]
+        # Test towards the target, and no further than the feature is off: the test move is
+        # then the first step of the task instead of a disturbance to undo.
+        start = self._feature_start if self._feature_start is not None else self._grasp[:2]
+        direction = task.targets[fid] - start
         norm = float(np.linalg.norm(direction))
         direction = direction / norm if norm > 1e-6 else np.array([1.0, 0.0])
+        distance = float(np.clip(norm, MIN_CHECK_DISTANCE, self.get_input("check_distance")))
         self._tcp_start = self._motion.tcp_position()
-        self._check_goal = self._tcp_start + np.array([*direction, 0.0]) * self.get_input(
-            "check_distance"
-        )
+        self._check_goal = self._tcp_start + np.array([*direction, 0.0]) * distance
         self._check_deadline = now + self.get_input("check_period")
         self._phase = _CHECK
 

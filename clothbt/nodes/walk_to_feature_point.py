@@ -5,14 +5,16 @@ from __future__ import annotations
 import numpy as np
 
 from ..bt import InputPort, NodeStatus, OutputPort, StatefulActionNode
+from ._survey import SurveyPose
 from ._task_node import TaskNode
 
 
 class WalkToFeaturePoint(TaskNode, StatefulActionNode):
-    """Choose the feature nearest to the robot that is not yet at its target (features far
+    """Fold the arm out of the overhead camera's view (the robot's `arm.survey` angles),
+    choose the feature nearest to the robot that is not yet at its target (features far
     off first), compute a standing pose beside the table (at the scene's safe distance) from
-    which its grasp point and its target are within the arm's reach, stow the arm, and
-    drive there with the base MPC around the table. RUNNING until arrived.
+    which its grasp point and its target are within the arm's reach, and drive there with
+    the base MPC around the table, the arm at home. RUNNING until arrived.
 
     Outputs the chosen feature, its grasp point (measured position on the table plane) and
     the features to regulate from there: the chosen one and those whose targets lie within
@@ -38,20 +40,20 @@ class WalkToFeaturePoint(TaskNode, StatefulActionNode):
 
     def on_start(self) -> NodeStatus:
         task = self.task
-        # Stow the arm before looking: after a release it may hide markers from the camera.
+        # Fold the arm away before looking: after a release it may hide markers.
         task.gripper.open()
-        task.arm.home()
+        self._survey = SurveyPose(task)
         self._surveyed = False
         self._deadline = self.clock.now() + self.get_input("timeout")
         return NodeStatus.RUNNING
 
-    def _choose(self) -> NodeStatus:
-        """Choose the feature and the standing pose, once the arm is out of the way."""
+    def _choose(self, frame) -> NodeStatus:
+        """Choose the feature and the standing pose from a frame taken with the arm out of
+        the way."""
         from ..control import ControlError, standing_pose_for_grasp
 
         task = self.task
         tolerance = self.get_input("tolerance") or task.scene.tolerance
-        frame = task.features.features()
         errors = task.feature_errors(frame)
         pending = [fid for fid, error in errors.items() if error > tolerance]
         if not pending:
@@ -121,17 +123,20 @@ class WalkToFeaturePoint(TaskNode, StatefulActionNode):
             task.log.event(self.clock.now(), "walk: timed out")
             return NodeStatus.FAILURE
         if not self._surveyed:
-            if not task.arm.is_home():
+            frame = self._survey.step()
+            if frame is None:
                 return NodeStatus.RUNNING
-            task.arm.stop()
             self._surveyed = True
-            status = self._choose()
+            status = self._choose(frame)
             if status is not NodeStatus.RUNNING:
                 return status
+            task.arm.home()  # walk, and grasp, from home
         pose = np.array(task.base.pose())
         result = self._mpc.solve(pose, self._velocity)
         if result.goal_reached:
             task.base.stop()
+            if not task.arm.is_home():
+                return NodeStatus.RUNNING
             task.log.standing_positions.append(tuple(float(v) for v in pose))
             return NodeStatus.SUCCESS
         self._velocity = np.asarray(result.velocity, float)

@@ -40,6 +40,19 @@ def test_with_camera_features(run):
     assert summary["final_feature_error_m"] < 0.5 * summary["initial_feature_error_m"]
 
 
+def test_condition_2_is_spread_with_one_regrasp(run):
+    """The paper's condition 2 (full scene): the first grasp stops in a local minimum;
+    the tree lets go, grasps again at the lagging feature 2, and gets below 3 cm."""
+    summary = run("deformation_control.xml", "condition2.yaml")
+    assert summary["status"] == "SUCCESS", (summary["error"], summary["events"])
+    assert summary["initial_feature_error_m"] > 0.45  # the paper: 0.524 m
+    assert summary["final_feature_error_m"] < 0.03
+    assert summary["grasp_successes"] == 2 and summary["standing_positions"] == []
+    messages = [message for _, message in summary["events"]]
+    assert any("stagnated" in m for m in messages)
+    assert any(m.startswith("regrasp: feature 2") for m in messages)
+
+
 MISSING_TREE = """
 <root BTCPP_format="4" main_tree_to_execute="T"><BehaviorTree ID="T"><Sequence>
   <InitializeWholeRobotSystem/>

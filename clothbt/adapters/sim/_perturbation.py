@@ -17,9 +17,12 @@ if TYPE_CHECKING:
 RELEASE_PAUSE = 0.2  # s held still at the end before letting go
 
 
-def run_perturbation(world: SimWorld, helper: AnchorHolder, perturbation: Perturbation) -> None:
-    """Grasp the cloth at uv, move it by (dx, dy) along a smooth path that rises to `lift`
-    half way and comes back down, hold briefly, release."""
+def run_perturbation(
+    world: SimWorld, helper: AnchorHolder, pin: AnchorHolder, perturbation: Perturbation
+) -> None:
+    """Grasp the cloth at uv, move it by (dx, dy) and turn it by `turn` about the grasp
+    point along a smooth path that rises to `lift` half way and comes back down, hold
+    briefly, release."""
     grid = world.cloth_grid
     vertices = world.cloth_vertices()
     centre_vertex = grid.nearest_vertex(perturbation.grasp)
@@ -28,6 +31,16 @@ def run_perturbation(world: SimWorld, helper: AnchorHolder, perturbation: Pertur
     held = sorted(set(np.flatnonzero(near).tolist()) | {centre_vertex})
     helper.move_to(start.tolist())
     helper.hold(held)
+    pinned: set[int] = set()
+    for uv in perturbation.pin:
+        centre = vertices[grid.nearest_vertex(uv)]
+        pinned |= set(
+            np.flatnonzero(
+                np.linalg.norm(vertices - centre, axis=1) <= perturbation.pin_radius
+            ).tolist()
+        )
+    pin.move_to((0.0, 0.0, 0.0))
+    pin.hold(sorted(pinned - set(held)))
     steps = max(1, round(perturbation.duration / world.dt))
     dx, dy = perturbation.move
     for k in range(1, steps + 1):
@@ -36,6 +49,9 @@ def run_perturbation(world: SimWorld, helper: AnchorHolder, perturbation: Pertur
         target = start + np.array(
             [dx * blend, dy * blend, perturbation.lift * math.sin(math.pi * blend)]
         )
-        world.move_helper_and_step(target.tolist())
-    world.move_helper_and_step(target.tolist(), steps=round(RELEASE_PAUSE / world.dt))
+        yaw = perturbation.turn * blend
+        quaternion = (0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
+        world.move_helper_and_step(target.tolist(), quaternion)
+    world.move_helper_and_step(target.tolist(), quaternion, steps=round(RELEASE_PAUSE / world.dt))
     helper.release()
+    pin.release()

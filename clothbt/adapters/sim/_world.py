@@ -120,6 +120,7 @@ class SimWorld:
             self._cloth.grid.triangles,
         )
         self._helper = AnchorHolder(c, self._cloth)
+        self._pin = AnchorHolder(c, self._cloth)  # the helper's second hand: holds cloth still
         self.clock = SimClock(self)
         self._pose_robot()
 
@@ -137,7 +138,7 @@ class SimWorld:
     def _apply_initial_deformation(self) -> None:
         cloth = self.scene_config.cloth
         for perturbation in cloth.initial:
-            run_perturbation(self, self._helper, perturbation)
+            run_perturbation(self, self._helper, self._pin, perturbation)
         self._physics_only(round(cloth.settle_time / self.dt))
 
     # -- stepping --------------------------------------------------------------------------
@@ -200,9 +201,11 @@ class SimWorld:
         for _ in range(steps):
             self._physics_step()
 
-    def move_helper_and_step(self, position, steps: int = 1) -> None:
+    def move_helper_and_step(
+        self, position, quaternion=(0.0, 0.0, 0.0, 1.0), steps: int = 1
+    ) -> None:
         """Used by the scene preparation: place the hidden helper gripper, step physics."""
-        self._helper.move_to(position)
+        self._helper.move_to(position, quaternion)
         self._physics_only(steps)
 
     # -- ground truth ----------------------------------------------------------------------

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from .broyden import BroydenJacobian, identity_per_feature
 from .controller import DeformationController, damped_pseudo_inverse, saturate
+from .rigidity import diminishing_rigidity
 from .table_barrier import BarrierCommand, TableBarrierDeformationController
 
 __all__ = [
@@ -12,6 +13,7 @@ __all__ = [
     "DeformationController",
     "TableBarrierDeformationController",
     "damped_pseudo_inverse",
+    "diminishing_rigidity",
     "identity_per_feature",
     "saturate",
 ]

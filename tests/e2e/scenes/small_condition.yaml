@@ -14,16 +14,16 @@ cloth:
     - {grasp: [0.0, 0.5], radius: 0.18, move: [0.08, 0.15], lift: 0.0, duration: 1.5}
   settle_time: 1.5
 features:
-  - {id: 1, uv: [0.9, 0.8], marker: 1}     # markers 7 cm in from the long edges: the
-  - {id: 2, uv: [0.1, 0.8], marker: 2}     # gripper grasps beside a marker, towards the
-  - {id: 3, uv: [0.1, 0.2], marker: 3}     # robot, without hiding it from the camera
+  - {id: 1, uv: [0.9, 0.8], marker: 1}     # markers 7 cm in from the long edges, on
+  - {id: 2, uv: [0.1, 0.8], marker: 2}     # vertices of the coarse grid
+  - {id: 3, uv: [0.1, 0.2], marker: 3}
   - {id: 4, uv: [0.9, 0.2], marker: 4}
 targets: {}
 tolerance: 0.03
 camera: {position: [0.0, 0.0, 1.48], look_at: [0.0, 0.0, 0.28], fov_deg: 60, resolution: [640, 480], rate_hz: 30}
-robot_start: {position: [0.0, -0.75], yaw: 1.5708}
+robot_start: {position: [0.0, -0.70], yaw: 1.5708}      # 0.05 m from the table, as in the conditions
 robot_start_for:
-  husky_xarm6: {position: [-0.25, -1.01], yaw: 1.5708}   # its arm reaches less far down
-safe_distance: 0.10
+  husky_xarm6: {position: [-0.25, -0.96], yaw: 1.5708}   # its arm reaches less far down
+safe_distance: 0.05
 max_time: 40
 seed: 0
