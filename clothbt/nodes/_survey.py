@@ -22,7 +22,6 @@ class SurveyPose:
         self.task = task
         robot = task.robot
         self._goal = None if robot is None else np.asarray(robot.arm.survey_angles(), float)
-        self._limits = None if robot is None else np.asarray(robot.arm.max_joint_velocity, float)
         self._arrived_at: float | None = None
         if self._goal is None:
             task.arm.home()  # no configuration (fakes): home is the survey pose
@@ -44,7 +43,5 @@ class SurveyPose:
         error = self._goal - np.asarray(task.arm.joint_positions(), float)
         if float(np.max(np.abs(error))) < ARRIVED:
             return True
-        velocity = JOINT_GAIN * error
-        ratio = float(np.max(np.abs(velocity) / self._limits))
-        task.arm.send_joint_velocities(velocity / ratio if ratio > 1.0 else velocity)
+        task.arm.send_joint_velocities(JOINT_GAIN * error)  # the adapter clamps to the limits
         return False

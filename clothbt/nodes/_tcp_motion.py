@@ -22,6 +22,10 @@ class TcpMotion:
         task = self.task
         return task.kinematics.configuration(task.base.pose(), task.arm.joint_positions())
 
+    def arm_base_position(self) -> np.ndarray:
+        """(3,) m, the arm's root in the world frame."""
+        return self.task.kinematics.arm_base_position_in_world(self.configuration())
+
     def tcp_position(self) -> np.ndarray:
         """(3,) m, tcp in the world frame."""
         return self.task.kinematics.tcp_position_in_world(self.configuration())

@@ -118,6 +118,7 @@ class DeformationControl(TaskNode, StatefulActionNode):
             if seen is not None:
                 self._last_seen[fid] = (seen[0], seen[1], tcp[:2].copy())
         self._hold_last = self.get_input("hold_last_s")
+        self._blind_timeout = self.get_input("blind_timeout")
         self._blind_since: float | None = None
         held = task.held
         self._grasped_seen: tuple[np.ndarray, np.ndarray] | None = (
@@ -178,7 +179,7 @@ class DeformationControl(TaskNode, StatefulActionNode):
             self._reference = None
             if self._blind_since is None:
                 self._blind_since = now
-            elif now - self._blind_since > self.get_input("blind_timeout"):
+            elif now - self._blind_since > self._blind_timeout:
                 return self._finish(NodeStatus.FAILURE, "controlled features not visible")
             return NodeStatus.RUNNING
         self._blind_since = None

@@ -62,7 +62,7 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
         perceived_table = task.table_height + task.rng.normal(0.0, self.get_input("height_noise"))
         # The IK keeps the tcp its clearance above the table top: never aim below that.
         lowest = task.table_height + task.ik.settings.tcp_clearance
-        arm_base = task.kinematics.arm_base_position_in_world(self._motion.configuration())
+        arm_base = self._motion.arm_base_position()
         towards_arm = arm_base[:2] - grasp[:2]
         towards_arm /= max(float(np.linalg.norm(towards_arm)), 1e-9)
         grasp_xy = grasp[:2] + self.get_input("grasp_offset") * towards_arm

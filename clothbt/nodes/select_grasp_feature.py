@@ -7,6 +7,7 @@ import numpy as np
 from ..bt import InputPort, NodeStatus, OutputPort, StatefulActionNode
 from ._survey import SurveyPose
 from ._task_node import TaskNode
+from ._tcp_motion import TcpMotion
 
 
 class SelectGraspFeature(TaskNode, StatefulActionNode):
@@ -64,9 +65,7 @@ class SelectGraspFeature(TaskNode, StatefulActionNode):
         tolerance = self.get_input("tolerance") or task.scene.tolerance
         candidates = set(self.get_input("features") or task.feature_ids())
         errors = task.feature_errors(frame)
-        arm_base = task.kinematics.arm_base_position_in_world(
-            task.kinematics.configuration(task.base.pose(), task.arm.joint_positions())
-        )
+        arm_base = TcpMotion(task).arm_base_position()
 
         def reachable(xy: np.ndarray) -> bool:
             point = np.array([*xy, task.table_height])

@@ -27,20 +27,14 @@ def run_perturbation(
     vertices = world.cloth_vertices()
     centre_vertex = grid.nearest_vertex(perturbation.grasp)
     start = vertices[centre_vertex].copy()
-    near = np.linalg.norm(vertices - start, axis=1) <= perturbation.radius
-    held = sorted(set(np.flatnonzero(near).tolist()) | {centre_vertex})
+    held = _within(vertices, start, perturbation.radius) | {centre_vertex}
     helper.move_to(start.tolist())
-    helper.hold(held)
+    helper.hold(sorted(held))
     pinned: set[int] = set()
     for uv in perturbation.pin:
-        centre = vertices[grid.nearest_vertex(uv)]
-        pinned |= set(
-            np.flatnonzero(
-                np.linalg.norm(vertices - centre, axis=1) <= perturbation.pin_radius
-            ).tolist()
-        )
+        pinned |= _within(vertices, vertices[grid.nearest_vertex(uv)], perturbation.pin_radius)
     pin.move_to((0.0, 0.0, 0.0))
-    pin.hold(sorted(pinned - set(held)))
+    pin.hold(sorted(pinned - held))
     steps = max(1, round(perturbation.duration / world.dt))
     dx, dy = perturbation.move
     for k in range(1, steps + 1):
@@ -55,3 +49,8 @@ def run_perturbation(
     world.move_helper_and_step(target.tolist(), quaternion, steps=round(RELEASE_PAUSE / world.dt))
     helper.release()
     pin.release()
+
+
+def _within(vertices: np.ndarray, centre: np.ndarray, radius: float) -> set[int]:
+    """Indices of the vertices within `radius` (m) of `centre`."""
+    return set(np.flatnonzero(np.linalg.norm(vertices - centre, axis=1) <= radius).tolist())
