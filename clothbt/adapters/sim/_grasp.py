@@ -75,8 +75,9 @@ def pinched_triangle_vertices(
     A mesh vertex every few centimetres is a modelling choice, not the fabric: fingers
     closing on the cloth surface between vertices still hold it. The triangle under the
     tool point (in xy) whose surface is within `depth` (m) of the tool point vertically is
-    the one pinched (the nearest, where the cloth is folded); none when the fingers close
-    above or beside the cloth.
+    the one pinched (the nearest; where a part lies turned over on the cloth, a turned-over
+    triangle: that layer is on top, see `top_layer`); none when the fingers close above or
+    beside the cloth.
     """
     a, b, c = (vertices_in_world[triangles[:, k]] for k in range(3))
     p = np.asarray(tool_position_in_world, dtype=float)
@@ -95,4 +96,40 @@ def pinched_triangle_vertices(
     best = int(np.argmin(gap))
     if gap[best] > depth:
         return []
+    # layers of a fold lie at one height (no self-collision): the turned-over one is on top
+    facing_down = inside & (det < 0.0) & (gap <= depth)
+    if facing_down.any() and not facing_down[best]:
+        best = int(np.argmin(np.where(facing_down, gap, np.inf)))
     return [int(v) for v in triangles[best]]
+
+
+def turned_over_vertices(vertices_in_world: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """(n,) bool: vertices whose triangles mostly face down (the grid's triangles are
+    counter-clockwise seen from +z when the cloth lies spread), i.e. cloth turned over."""
+    a, b, c = (vertices_in_world[triangles[:, k], :2] for k in range(3))
+    ab, ac = b - a, c - a
+    facing_down = (ab[:, 0] * ac[:, 1] - ab[:, 1] * ac[:, 0]) < 0.0
+    votes = np.zeros(len(vertices_in_world))
+    counts = np.zeros(len(vertices_in_world))
+    for k in range(3):
+        np.add.at(votes, triangles[:, k], facing_down)
+        np.add.at(counts, triangles[:, k], 1.0)
+    return votes > 0.5 * np.maximum(counts, 1.0)
+
+
+def top_layer(
+    candidates: list[int], vertices_in_world: np.ndarray, triangles: np.ndarray
+) -> list[int]:
+    """The vertices of `candidates` in the top layer where the fingers close on a fold.
+
+    The simulated cloth has no self-collision, so a flap folded over the cloth lies at the
+    height of the layer under it; the part turned over is the one on top (the renderer
+    draws it there too). Fingers closing from above on both layers hold the top one: the
+    turned-over vertices when the candidates mix both, else all of them.
+    """
+    if not candidates:
+        return candidates
+    turned = turned_over_vertices(vertices_in_world, triangles)[candidates]
+    if turned.any() and not turned.all():
+        return [v for v, t in zip(candidates, turned, strict=True) if t]
+    return candidates

@@ -8,7 +8,7 @@ import numpy as np
 
 from clothbt.config import GripperConfig
 
-from ._grasp import AnchorHolder, pinched_triangle_vertices, vertices_in_box
+from ._grasp import AnchorHolder, pinched_triangle_vertices, top_layer, vertices_in_box
 from ._transforms import rotation_from_quaternion
 
 
@@ -19,7 +19,8 @@ class SimGripper:
     the grasp region (a box centred on the tool point, in the tool frame) is anchored to
     the tool; with no vertex inside, the mesh triangle whose surface passes between the
     fingers (within half the region's depth) is (coarse meshes); nothing if the fingers
-    closed above the cloth. `open()` releases at once.
+    closed above the cloth. Where a flap lies folded over the cloth, only the top layer
+    (the turned-over part) is held (see `top_layer`). `open()` releases at once.
     """
 
     def __init__(
@@ -89,9 +90,12 @@ class SimGripper:
             rotation_from_quaternion(self._tcp_quaternion),
             self._config.grasp_region.size,
         )
-        if not inside and self._triangles is not None:
-            depth = 0.5 * self._config.grasp_region.size[2]
-            inside = pinched_triangle_vertices(
-                self._cloth_positions(), self._triangles, tcp_position, depth
-            )
+        if self._triangles is not None:
+            if inside:
+                inside = top_layer(inside, self._cloth_positions(), self._triangles)
+            else:
+                depth = 0.5 * self._config.grasp_region.size[2]
+                inside = pinched_triangle_vertices(
+                    self._cloth_positions(), self._triangles, tcp_position, depth
+                )
         self._holder.hold(inside)

@@ -1,0 +1,42 @@
+"""Spreading any cloth the robot can see: where to stand, where to grasp, how the cloth
+will follow, folded corners, and the bookkeeping of what grasps achieved.
+
+Pure geometry and numpy (no simulator, no behavior tree), used by the task nodes:
+`stops_around_table` (standing stops and their reach), `FollowModel` (how the cloth
+follows a grasped point), `plan_grasp` (the best grasp anywhere on the perceived cloth,
+pull-to-reach included), `find_fold` (a folded-over corner and how to lay it back),
+`GraspHistory` (no regrasp without progress; when to give up).
+"""
+
+from __future__ import annotations
+
+from .attempts import Attempt, GraspHistory, distinct_positions
+from .folds import FoldPlan, find_fold, mirror, rigid_fit
+from .follow import FollowModel
+from .grasp_choice import ClothState, GraspPlan, PlannerSettings, plan_grasp, task_cost
+from .polygon import contains, distance_to_boundary, sample_inside, signed_area
+from .stops import StandingStop, horizontal_reach, stops_around_table, walking_distance
+
+__all__ = [
+    "Attempt",
+    "ClothState",
+    "FoldPlan",
+    "FollowModel",
+    "GraspHistory",
+    "GraspPlan",
+    "PlannerSettings",
+    "StandingStop",
+    "contains",
+    "distance_to_boundary",
+    "distinct_positions",
+    "find_fold",
+    "horizontal_reach",
+    "mirror",
+    "plan_grasp",
+    "rigid_fit",
+    "sample_inside",
+    "signed_area",
+    "stops_around_table",
+    "task_cost",
+    "walking_distance",
+]
