@@ -54,11 +54,12 @@ class FollowModel:
         u = np.asarray(direction_xy, dtype=float)
         norm = float(np.linalg.norm(u))
         if norm < 1e-12:
-            return self._weight(r, np.zeros_like(r))
+            return self.weight_at(r, np.zeros_like(r))
         c = np.where(r > 1e-9, offset @ (u / norm) / np.maximum(r, 1e-9), 0.0)
-        return self._weight(r, c)
+        return self.weight_at(r, c)
 
-    def _weight(self, r: np.ndarray, c: np.ndarray) -> np.ndarray:
+    def weight_at(self, r: np.ndarray, c: np.ndarray) -> np.ndarray:
+        """The follow weight at distance r (m) and cosine c (see the module docstring)."""
         length = np.exp(np.interp(c, [-1.0, 0.0, 1.0], self._log_lengths))
         return np.exp(-r / length - (r / self.range_length) ** 2 * (1.0 + c) / 2.0)
 
@@ -73,7 +74,7 @@ class FollowModel:
         r = np.linalg.norm(offset, axis=2)  # (g, m)
         c = np.einsum("gmd,ud->gum", offset, directions) / np.maximum(r, 1e-9)[:, None, :]
         c = np.where(r[:, None, :] > 1e-9, c, 0.0)
-        return self._weight(np.broadcast_to(r[:, None, :], c.shape), c)
+        return self.weight_at(np.broadcast_to(r[:, None, :], c.shape), c)
 
     @property
     def _log_lengths(self) -> np.ndarray:

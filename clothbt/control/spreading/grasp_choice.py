@@ -123,6 +123,14 @@ def candidate_points(
     return points, labels
 
 
+@dataclass(frozen=True)
+class GraspDecision:
+    """The chosen grasp, or None and why there is none (a sentence for the run's events)."""
+
+    plan: GraspPlan | None
+    reason: str = ""
+
+
 def plan_grasp(
     state: ClothState,
     stops: Sequence[StandingStop],
@@ -133,10 +141,11 @@ def plan_grasp(
     model: FollowModel | None = None,
     settings: PlannerSettings | None = None,
     blocked: Callable[[np.ndarray], bool] | None = None,
-) -> GraspPlan | None:
-    """The best grasp action, or None when no reachable grasp is predicted to gain
-    `min_gain`. `current_xy`: (2,) m, the base now; `walking_distance(a, b)`: m between two
-    base positions; `blocked(grasp_xy)`: True for grasp points not to try again."""
+) -> GraspDecision:
+    """The best grasp action, or none (with the reason) when no reachable grasp is
+    predicted to gain `min_gain`. `current_xy`: (2,) m, the base now;
+    `walking_distance(a, b)`: m between two base positions; `blocked(grasp_xy)`: True for
+    grasp points not to try again."""
     model = model or FollowModel()
     settings = settings or PlannerSettings()
     known = state.known
@@ -144,15 +153,34 @@ def plan_grasp(
     aim = settings.aim * state.tolerance
     cost = task_cost(errors[known], aim)
     if cost <= 0.0:
-        return None
+        hidden = [int(f) for f, k in zip(state.feature_ids, known, strict=True) if not k]
+        why = f"features {hidden} are not seen" if hidden else "every feature is home"
+        return GraspDecision(None, f"no seen feature is off its target ({why})")
     feature_xy = state.feature_xy[known]
     error_xy = (state.target_xy - state.feature_xy)[known]  # (k, 2) where each must go
     points, labels = candidate_points(state, table, settings)
-    if blocked is not None and len(points):
-        keep = np.array([not blocked(p) for p in points], dtype=bool)
-        points, labels = points[keep], labels[keep]
     if not len(points):
-        return None
+        return GraspDecision(None, "no part of the perceived cloth lies on the table top")
+    reachable = np.zeros(len(points), dtype=bool)
+    for stop in stops:
+        reachable |= stop.reaches(points, settings.reach_margin)
+    if not reachable.any():
+        gap = min(
+            float(np.min(np.linalg.norm(points - stop.arm_base_xy, axis=1))) - stop.reach_xy
+            for stop in stops
+        )  # fmt: skip
+        return GraspDecision(
+            None,
+            f"no part of the cloth is within the arm's reach from any standing pose around "
+            f"the table (the nearest lies {gap + settings.reach_margin:.2f} m beyond it)",
+        )
+    if blocked is not None:
+        keep = np.array([not blocked(p) for p in points], dtype=bool)
+        if not (keep & reachable).any():
+            return GraspDecision(
+                None, "every reachable grasp point was tried without progress since"
+            )
+        points, labels = points[keep], labels[keep]
     angles = 2.0 * math.pi * np.arange(settings.directions) / settings.directions
     directions = np.stack([np.cos(angles), np.sin(angles)], axis=1)  # (u, 2)
     weights = _weights(model, feature_xy, points, directions)  # (p, u, k)
@@ -207,7 +235,18 @@ def plan_grasp(
             lagging=lagging,
         )
         best = (float(score[q, u]), plan)
-    return None if best is None else best[1]
+    if best is None:
+        lagging = {
+            int(state.feature_ids[i]): round(float(errors[i]), 3)
+            for i in np.flatnonzero(known)
+            if errors[i] > aim
+        }  # fmt: skip
+        return GraspDecision(
+            None,
+            f"no reachable grasp is predicted to bring the lagging features {lagging} (m off) "
+            "closer to their targets",
+        )
+    return GraspDecision(best[1])
 
 
 def _weights(

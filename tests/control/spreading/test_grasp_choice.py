@@ -31,10 +31,14 @@ def state(features, targets, outline, tolerance=0.03):
                       np.asarray(outline, float), tolerance)  # fmt: skip
 
 
-def plan(s, **kw):
+def decide(s, **kw):
     return plan_grasp(s, STOPS, TABLE, current_xy=kw.pop("current_xy", START),
                       walking_distance=lambda a, b: walking_distance(KEEP_OUT, a, b),
                       model=MODEL, **kw)  # fmt: skip
+
+
+def plan(s, **kw):
+    return decide(s, **kw).plan
 
 
 TARGETS = [[0.75, 0.3], [-0.75, 0.3], [-0.75, -0.3], [0.75, -0.3]]
@@ -42,7 +46,8 @@ TARGETS = [[0.75, 0.3], [-0.75, 0.3], [-0.75, -0.3], [0.75, -0.3]]
 
 def test_nothing_to_do_when_every_feature_is_home():
     s = state(TARGETS, TARGETS, rectangle(0, 0, 1.6, 0.7))
-    assert plan(s) is None
+    decision = decide(s)
+    assert decision.plan is None and "every feature is home" in decision.reason
     assert task_cost(np.array([0.01, 0.2]), 0.015) == pytest.approx(0.185**2)
 
 
@@ -68,7 +73,7 @@ def test_once_the_far_edge_is_in_reach_it_is_pulled_from_the_far_side():
     longer_arm = stops_around_table(KEEP_OUT, ARM_BASE, reach=0.75)
     chosen = plan_grasp(s, longer_arm, TABLE, current_xy=np.array([0.0, 0.95]),
                         walking_distance=lambda a, b: walking_distance(KEEP_OUT, a, b),
-                        model=MODEL)  # fmt: skip
+                        model=MODEL).plan  # fmt: skip
     assert chosen.stop.side == 1
     assert chosen.drag_xy[1] > 0.05
     # the cloth behind the grasp is in tension: the far features follow and are regulated
@@ -102,11 +107,28 @@ def test_blocked_points_are_not_chosen_again():
     second = plan(s, blocked=lambda xy: np.linalg.norm(xy - first.grasp_xy) < 0.06)
     assert second is not None
     assert np.linalg.norm(second.grasp_xy - first.grasp_xy) >= 0.06
-    assert plan(s, blocked=lambda xy: True) is None
+    decision = decide(s, blocked=lambda xy: True)
+    assert decision.plan is None and "tried without progress" in decision.reason
 
 
 def test_unknown_features_are_left_out_of_the_cost():
     features = np.array(TARGETS, float)
     features[0] = np.nan
     s = state(features, TARGETS, rectangle(0, 0, 1.6, 0.7))
-    assert plan(s) is None  # the known ones are home; the hidden one is not a drag's job
+    decision = decide(s)  # the known ones are home; the hidden one is not a drag's job
+    assert decision.plan is None and "features [1] are not seen" in decision.reason
+
+
+def test_a_cloth_beyond_every_reach_is_reported_with_the_gap():
+    far_table = TableTop(centre_xy=(0.0, 0.0), yaw=0.0, size_xy=(4.0, 3.0), top_height=0.28)
+    keep_out = BaseKeepOut(far_table, safe_distance=0.1, footprint_radius=0.25)
+    stops = stops_around_table(keep_out, ARM_BASE, reach=0.62)
+    targets = np.array(TARGETS) * 0.3
+    s = state(targets + np.array([0.1, 0.0]), targets, rectangle(0.1, 0.0, 0.5, 0.2))
+    decision = plan_grasp(s, stops, far_table, current_xy=np.array([0.0, -1.9]),
+                          walking_distance=lambda a, b: walking_distance(keep_out, a, b))  # fmt: skip
+    assert decision.plan is None
+    assert "within the arm's reach from any standing pose" in decision.reason
+    gap = float(decision.reason.split("nearest lies ")[1].split(" m")[0])
+    # arm base 1.75 m from the centre line (table edge 1.5 + 0.37 - 0.12), cloth edge at 0.1
+    assert gap == pytest.approx(1.75 - 0.1 - 0.596, abs=0.05)
