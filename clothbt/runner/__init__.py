@@ -1,14 +1,22 @@
-"""Running a tree: builds what it needs, ticks it, and writes the run folder."""
+"""Running a tree: `run(RunRequest(...))` builds what the backend needs, ticks the tree,
+and writes the run folder; `RunSetupError` is a user's mistake found before the first tick.
 
-from ._hardware import run_on_hardware
+    from clothbt.runner import RunRequest, run
+    outcome = run(RunRequest(Path("trees/hello.xml"), backend="none", clock="sim"))
+    outcome.status, outcome.folder / "summary.json"
+"""
+
+from ._errors import RunSetupError
+from ._inputs import task_factory
 from ._plots import plot_run
-from ._progress import Progress, summary_table
+from ._progress import ProgressSink, SilentProgress, TextProgress, TickProgress, summary_table
+from ._request import DEFAULT_TICK_TIMEOUT_S, RunRequest
+from ._run import run
 from ._run_folder import RunFolder, json_safe
-from ._sim_session import SimSession
-from ._simulation import run_in_simulation
-from ._tick_loop import RunOutcome, run_tree
+from ._tick_loop import STATUS_MEANINGS, RunOutcome
 
 __all__ = [
-    "Progress", "RunFolder", "RunOutcome", "SimSession", "json_safe", "plot_run",
-    "run_in_simulation", "run_on_hardware", "run_tree", "summary_table",
+    "DEFAULT_TICK_TIMEOUT_S", "STATUS_MEANINGS", "ProgressSink", "RunFolder", "RunOutcome",
+    "RunRequest", "RunSetupError", "SilentProgress", "TextProgress", "TickProgress",
+    "json_safe", "plot_run", "run", "summary_table", "task_factory",
 ]  # fmt: skip

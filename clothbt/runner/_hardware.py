@@ -8,68 +8,106 @@ truth on hardware: the run folder reports the measured feature errors.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
 
-from ..bt import BehaviorTreeFactory, WallClock
-from ._progress import Progress
-from ._run_folder import RunFolder
+from ..bt import WallClock
 from ._sim_session import running_leaf
 from ._task_record import TaskRecord
 from ._task_setup import build_task_context
-from ._tick_loop import RunOutcome, run_tree
 
 
-def run_on_hardware(
-    factory: BehaviorTreeFactory, folder: RunFolder, robot, scene, *,
-    rate: float | None = None, max_ticks: int | None = None, seed: int | None = None,
-    clock=None, extra_summary: dict[str, Any] | None = None, progress: Progress | None = None,
-) -> RunOutcome:  # fmt: skip
-    """Run the factory's main tree on the robot's hardware adapters; writes `folder`.
+class HardwareSession:
+    """The `Backend` of `--backend hardware`: the adapters named in the robot file behind
+    the safety watchdog, on the wall clock.
 
     Raises `clothbt.adapters.hardware.HardwareConfigError` (before any device moves) when
     the `hardware:` section is missing or names adapters that do not fit their Protocols.
+    The watchdog's trips stop the run (status WATCHDOG, see `run()`); every trip is in the
+    summary (`watchdog_trips`).
     """
-    from ..adapters.hardware import build_hardware_adapters
 
-    clock = clock if clock is not None else WallClock()
-    adapters = build_hardware_adapters(robot, scene=scene, clock=clock)
-    progress = progress if progress is not None else Progress()
-    period = 1.0 / (rate or float(scene.camera.rate_hz))
-    record = None
-    try:
-        task = build_task_context(
-            robot, scene, base=adapters.base, arm=adapters.arm, gripper=adapters.gripper,
-            features=adapters.features, clock=adapters.clock, control_period=period,
-            seed=scene.seed if seed is None else seed,
-        )  # fmt: skip
-        tree = factory.create_tree(clock=adapters.clock, services=task)
-        record = TaskRecord(task, folder.file("time_series.csv"), ground_truth=False)
-        state = _HardwareRecord(record)
-        start = adapters.clock.now()
+    name = "hardware"
 
-        def on_tick(tree, ticks):
-            adapters.watchdog.kick()
-            now = adapters.clock.now() - start
-            error = state.tick(now, running_leaf(tree))
-            progress.update(now, running_leaf(tree), error)
-            tripped = adapters.watchdog.tripped
-            if tripped:
-                return "ERROR", f"safety watchdog stopped the robot: {tripped}"
-            if now >= scene.max_time:
-                return "TIMEOUT", f"the scene's max_time of {scene.max_time} s was reached"
-            return None
+    def __init__(
+        self, robot, scene, *, seed: int, period_s: float | None = None,
+        max_time_s: float | None = None, clock=None,
+        stage: Callable[[str], None] | None = None,
+    ):  # fmt: skip
+        from ..adapters.hardware import build_hardware_adapters
 
-        summary = {"backend": "hardware", "robot": robot.name}
-        summary.update(extra_summary or {})
-        outcome = run_tree(tree, folder, max_ticks=max_ticks, period_s=period,
-                           extra_summary=summary, on_tick=on_tick,
-                           summarize=lambda status: state.summary(scene))  # fmt: skip
-    finally:
-        progress.close()
-        if record is not None:
-            record.close()
-        adapters.close()
-    return outcome
+        stage = stage if stage is not None else (lambda message: None)
+        self.robot = robot
+        self.scene = scene
+        self.period_s = period_s if period_s is not None else 1.0 / float(scene.camera.rate_hz)
+        self.max_time_s = float(scene.max_time if max_time_s is None else max_time_s)
+        stage("connecting to the hardware adapters named in the robot file")
+        self.adapters = build_hardware_adapters(
+            robot, scene=scene, clock=clock if clock is not None else WallClock()
+        )
+        self.clock = self.adapters.clock
+        self.watchdog = self.adapters.watchdog
+        self._record: _HardwareRecord | None = None
+        self._error: float | None = None
+        try:
+            stage("measuring the arm's reach on the table (inverse kinematics)")
+            adapters = self.adapters
+            self.services = build_task_context(
+                robot, scene, base=adapters.base, arm=adapters.arm, gripper=adapters.gripper,
+                features=adapters.features, clock=adapters.clock, control_period=self.period_s,
+                seed=seed,
+            )  # fmt: skip
+        except BaseException:
+            self.adapters.close()
+            raise
+        self._start = self.clock.now()
+
+    def on_trip(self, callback: Callable[[str], None] | None) -> None:
+        """Call `callback(reason)` when the safety watchdog stops the robot."""
+        self.watchdog.on_trip = callback
+
+    def start_recording(self, folder) -> None:
+        record = TaskRecord(self.services, folder.file("time_series.csv"), ground_truth=False)
+        self._record = _HardwareRecord(record)
+        self._start = self.clock.now()
+        self.watchdog.kick()  # armed from now: a first tick that never returns trips it
+
+    def kick(self) -> None:
+        self.watchdog.kick()
+
+    def run_time_s(self) -> float:
+        return self.clock.now() - self._start
+
+    def feature_error_m(self) -> float | None:
+        return self._error
+
+    def on_tick(self, tree, ticks):
+        self.watchdog.kick()
+        now = self.run_time_s()
+        if self._record is not None:
+            self._error = self._record.tick(now, running_leaf(tree))
+        tripped = self.watchdog.tripped
+        if tripped:
+            return "WATCHDOG", f"the safety watchdog stopped the robot: {tripped}"
+        if now >= self.max_time_s:
+            return "TIMEOUT", (f"max_time reached: {self.max_time_s:g} s of run time "
+                               "(--max-time, else the scene's max_time)")  # fmt: skip
+        return None
+
+    def summarize(self, status: str) -> dict[str, Any]:
+        summary: dict[str, Any] = {"robot": self.robot.name}
+        if self._record is not None:
+            summary.update(self._record.summary(self.scene))
+        summary["watchdog_trips"] = [[round(t, 3), why] for t, why in self.watchdog.trips]
+        return summary
+
+    def close(self) -> None:
+        self.watchdog.on_trip = None  # closing stops the robot: not a trip of the run
+        try:
+            if self._record is not None:
+                self._record.record.close()
+        finally:
+            self.adapters.close()
 
 
 class _HardwareRecord:

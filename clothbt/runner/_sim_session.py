@@ -3,39 +3,57 @@
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from ..bt import NodeStatus, Tree
+from ..nodes import TaskContext
 from ._task_record import TaskRecord
 from ._task_setup import build_task_context
 
 
 class SimSession:
-    """Everything one simulated run needs, built from the robot and scene files.
+    """Everything one simulated run needs, built from the robot and scene files (the
+    `Backend` of `--backend sim`).
 
     `features`: "camera" (rendered images, ArUco detection) or "ground_truth" (positions from
     the cloth mesh, with optional `noise_std` (m) and `dropout` (probability per feature and
-    frame)). The tree ticks every 1 / camera rate seconds of simulated time.
+    frame)). The tree ticks every `period_s` of simulated time (default: 1 / camera rate);
+    the run stops with TIMEOUT after `max_time_s` (default: the scene's max_time).
+    `stage(message)` is told each start-up step.
     """
+
+    name = "sim"
 
     def __init__(
         self, robot, scene, *, features: str = "camera", seed: int | None = None,
         gui: bool = False, noise_std: float = 0.0, dropout: float = 0.0,
-        cache_dir: str | Path | None = None,
+        cache_dir: str | Path | None = None, period_s: float | None = None,
+        max_time_s: float | None = None, video: bool = False,
+        stage: Callable[[str], None] | None = None,
     ):  # fmt: skip
         from ..adapters.sim import GroundTruthFeatureSensor, SimWorld
 
+        stage = stage if stage is not None else _no_stage
         self.robot = robot
         self.scene = scene
         self.seed = scene.seed if seed is None else int(seed)
         self.features_kind = features
+        self.video = video
+        self.max_time_s = float(scene.max_time if max_time_s is None else max_time_s)
+        cloth = scene.cloth
+        nx, ny = cloth.resolution
+        stage(f"building the simulated world: table, {nx} x {ny} cloth, robot {robot.name}"
+              + (f", {len(cloth.initial)} initial deformation(s)" if cloth.initial else "")
+              + f", {cloth.settle_time:g} s of settling")  # fmt: skip
         self.world = SimWorld(robot, scene, gui=gui, seed=self.seed, cache_dir=cache_dir)
-        self.period = 1.0 / float(scene.camera.rate_hz)
+        self.period_s = period_s if period_s is not None else 1.0 / float(scene.camera.rate_hz)
         try:
             if features == "camera":
+                stage("camera: printing the markers on the cloth")
                 self.sensor = self._camera_sensor()
             elif features == "ground_truth":
                 self.sensor = GroundTruthFeatureSensor(
@@ -44,15 +62,15 @@ class SimSession:
             else:
                 raise ValueError(f"--features must be camera or ground_truth, not {features!r}")
             world = self.world
+            stage("measuring the arm's reach on the table (inverse kinematics)")
             self.task = build_task_context(
                 robot, scene, base=world.base, arm=world.arm, gripper=world.gripper,
-                features=self.sensor, clock=world.clock, control_period=self.period,
+                features=self.sensor, clock=world.clock, control_period=self.period_s,
                 seed=self.seed,
             )  # fmt: skip
         except BaseException:
             self.world.close()
             raise
-        self._dropout = dropout
         self._initial = self.world.ground_truth()
         self._time_to_tolerance: float | None = None
         self._record: TaskRecord | None = None
@@ -68,15 +86,26 @@ class SimSession:
     def clock(self):
         return self.world.clock
 
+    @property
+    def services(self) -> TaskContext:
+        return self.task
+
+    def run_time_s(self) -> float:
+        return self.world.clock.now()
+
+    def feature_error_m(self) -> float | None:
+        return float(self.last_truth.stacked_error)
+
     # -- recording -------------------------------------------------------------------------
-    def start_recording(self, folder, video: bool = False) -> None:
+    def start_recording(self, folder, video: bool | None = None) -> None:
+        video = self.video if video is None else video
+        self._folder = folder
         self._record = TaskRecord(self.task, folder.file("time_series.csv"), ground_truth=True)
         if video:
             self._video = _VideoRecorder(folder.file("overhead.mp4"), self)
-        self._folder = folder
 
     def on_tick(self, tree: Tree, ticks: int) -> tuple[str, str] | None:
-        """Record one row; stop the run when the scene's max_time has passed."""
+        """Record one row; stop the run when the time limit has passed."""
         world = self.world
         truth = self.last_truth = world.ground_truth()
         if self._time_to_tolerance is None and truth.feature_errors.max() <= self.scene.tolerance:
@@ -85,8 +114,11 @@ class SimSession:
             self._record.record(world.clock.now(), running_leaf(tree), truth.stacked_error)
         if self._video is not None:
             self._video.capture()
-        if world.clock.now() >= self.scene.max_time:
-            return "TIMEOUT", f"the scene's max_time of {self.scene.max_time} s was reached"
+        if world.clock.now() >= self.max_time_s:
+            return "TIMEOUT", (
+                f"max_time reached: {self.max_time_s:g} s of simulated time "
+                "(--max-time, else the scene's max_time)"
+            )
         return None
 
     def summarize(self, status: str) -> dict[str, Any]:
@@ -104,7 +136,6 @@ class SimSession:
             "coverage": round(float(truth.coverage), 4),
             "initial_coverage": round(float(self._initial.coverage), 4),
             "features": self.features_kind,
-            "seed": self.seed,
         }
         if self._record is not None:
             summary.update(self._record.summary())
@@ -128,6 +159,10 @@ class SimSession:
         if self._video is not None:
             self._video.close()
         self.world.close()
+
+
+def _no_stage(message: str) -> None:
+    pass
 
 
 def running_leaf(tree: Tree) -> str:

@@ -3,30 +3,52 @@
 from __future__ import annotations
 
 import contextlib
+import sys
 import time
 import traceback
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
-from ..bt import BehaviorTreeError, Tree
+from ..bt import BehaviorTreeError, NodeStatus, Tree
 from ..bt.loggers import JsonlFileLogger, SqliteLogger, TreeObserver
-from ._run_folder import RunFolder, json_safe
+from ._run_folder import RunFolder
+from ._stops import SIGNAL_EXIT_CODES, RunStopped, StopSignals
+from ._tick_watchdog import TickWatchdog, node_in_traceback
 
 # on_tick(tree, ticks) -> None to go on, or (STATUS, message) to stop the run
 TickHook = Callable[[Tree, int], "tuple[str, str] | None"]
 
+# What each final status means (summary.json's `status_meaning`; the README's table).
+STATUS_MEANINGS = {
+    "SUCCESS": "the root returned SUCCESS",
+    "FAILURE": "the root returned FAILURE",
+    "TIMEOUT": "the time limit (--max-time, else the scene's max_time) passed on the run's "
+    "clock with the root still RUNNING",
+    "MAX_TICKS": "--max-ticks root ticks were done with the root still RUNNING",
+    "INTERRUPTED": "Ctrl-C (SIGINT) or SIGTERM stopped the run; the tree was halted",
+    "TICK_TIMEOUT": "a node did not return from its tick within --tick-timeout seconds",
+    "WATCHDOG": "the hardware safety watchdog stopped the robot",
+    "ERROR": "a node raised, the simulation failed, or the run could not start",
+}
 
-@dataclass
+
+@dataclass(kw_only=True)
 class RunOutcome:
-    status: str  # root's final status name, or INTERRUPTED / ERROR / MAX_TICKS / TIMEOUT
+    status: str  # a key of STATUS_MEANINGS
     ticks: int
     wall_time_s: float
+    folder: Path
     error: str | None = None
     summary: dict[str, Any] = field(default_factory=dict)
+    signal_name: str | None = None  # "SIGINT" / "SIGTERM" when a signal stopped the run
 
     @property
     def exit_code(self) -> int:
+        """0 on SUCCESS, 130 / 143 when stopped by SIGINT / SIGTERM, else 1."""
+        if self.signal_name is not None:
+            return SIGNAL_EXIT_CODES.get(self.signal_name, 130)
         if self.status == "SUCCESS":
             return 0
         if self.status == "INTERRUPTED":
@@ -34,17 +56,34 @@ class RunOutcome:
         return 1
 
 
-def run_tree(
-    tree: Tree, folder: RunFolder, *, max_ticks: int | None = None, period_s: float = 0.01,
-    extra_summary: dict[str, Any] | None = None, on_tick: TickHook | None = None,
-    summarize: Callable[[str], dict[str, Any]] | None = None,
-) -> RunOutcome:  # fmt: skip
-    """Tick `tree` every `period_s` seconds of its clock until the root completes.
+@dataclass
+class LoopResult:
+    status: str
+    ticks: int
+    wall_time_s: float
+    error: str | None
+    node_statistics: dict[str, dict[str, int]]
+    signal_name: str | None = None
+    stuck_node: str | None = None
 
-    The transitions go to `transitions.jsonl` and `transitions.db` (SQLite) as they happen;
-    `summary.json` is written at the end even when a node raised, the simulation failed or
-    the user pressed Ctrl-C (the tree is halted first, so every RUNNING node is stopped).
-    `on_tick` may stop the run (a time limit); `summarize(status)` adds the backend's results.
+
+def _wake_up_requested(tree: Tree) -> bool:
+    # A node asked to be ticked again at once (Tree.tick_once re-ticks for it). The runner
+    # re-ticks itself so that every root tick counts towards --max-ticks.
+    return bool(getattr(tree._context, "wake_up", False))
+
+
+def tick_loop(
+    tree: Tree, folder: RunFolder, *, stops: StopSignals, watchdog: TickWatchdog,
+    period_s: float, max_ticks: int | None = None, on_tick: TickHook | None = None,
+    progress: Callable[[Tree, int, float], None] | None = None,
+) -> LoopResult:  # fmt: skip
+    """Tick `tree` every `period_s` seconds of its clock until the root completes, a hook
+    or a limit stops it, a node raises, or a stop (signal, watchdog) arrives.
+
+    The transitions go to `transitions.jsonl` and `transitions.db` (SQLite) as they happen
+    and are committed before this returns, whatever happened; the tree is halted first, so
+    every RUNNING node is stopped.
     """
     jsonl = JsonlFileLogger(tree, folder.file("transitions.jsonl"))
     sqlite = SqliteLogger(tree, folder.file("transitions.db"))
@@ -53,67 +92,90 @@ def run_tree(
     ticks = 0
     status = "IDLE"
     error = None
+    signal_name = stuck = None
     started = time.perf_counter()
     try:
         while True:
-            status = tree.tick_once().name
+            stops.raise_if_requested()
+            watchdog.watch()
+            root = tree.tick_exactly_once()
             ticks += 1
-            stop = on_tick(tree, ticks) if on_tick is not None else None
-            if status != "RUNNING":
+            while root is NodeStatus.RUNNING and _wake_up_requested(tree):
+                if max_ticks is not None and ticks >= max_ticks:
+                    break
+                root = tree.tick_exactly_once()
+                ticks += 1
+            watchdog.done()
+            status = root.name
+            with stops.deferred():
+                stop = on_tick(tree, ticks) if on_tick is not None else None
+                if progress is not None:
+                    progress(tree, ticks, time.perf_counter() - started)
+            stops.raise_if_requested()
+            if root is not NodeStatus.RUNNING:
                 break
             if stop is not None:
                 status, error = stop
-                tree.halt_tree()
+                _halt(tree, stops, watchdog)
                 break
             if max_ticks is not None and ticks >= max_ticks:
                 status = "MAX_TICKS"
                 error = f"stopped after --max-ticks {max_ticks} with the root still RUNNING"
-                tree.halt_tree()
+                _halt(tree, stops, watchdog)
                 break
             clock.sleep(period_s)
-    except KeyboardInterrupt:
-        status = "INTERRUPTED"
-        error = "interrupted by the user (Ctrl-C); the tree was halted"
-        _halt_quietly(tree)
+    except RunStopped as caught:
+        stop = stops.resolve(caught)
+        status, error = stop.status, f"{stop.message}; the tree was halted"
+        signal_name, stuck = stop.signal_name, stop.node
+        _halt(tree, stops, watchdog)
+    except KeyboardInterrupt:  # raised by a node itself, or no handler installed
+        status, error = "INTERRUPTED", "interrupted (KeyboardInterrupt); the tree was halted"
+        signal_name = "SIGINT"
+        _halt(tree, stops, watchdog)
+    except SystemExit as exc:
+        node = node_in_traceback(exc.__traceback__) or "a node"
+        status = "ERROR"
+        error = (f"{node} raised SystemExit({exc.code!r}): a node must not end the process; "
+                 "return FAILURE or raise an exception instead")  # fmt: skip
+        _write_traceback(folder)
+        _halt(tree, stops, watchdog)
     except BehaviorTreeError as exc:
-        status = "ERROR"
-        error = str(exc)
-        folder.file("traceback.txt").write_text(traceback.format_exc(), encoding="utf-8")
-        _halt_quietly(tree)
+        status, error = "ERROR", str(exc)
+        _write_traceback(folder)
+        _halt(tree, stops, watchdog)
     except Exception as exc:  # a bug or a simulation failure: keep the traceback
+        node = node_in_traceback(exc.__traceback__)
         status = "ERROR"
-        error = f"{type(exc).__name__}: {exc}"
-        folder.file("traceback.txt").write_text(traceback.format_exc(), encoding="utf-8")
-        _halt_quietly(tree)
+        error = f"{type(exc).__name__}: {exc}" + (f" (in {node})" if node else "")
+        _write_traceback(folder)
+        _halt(tree, stops, watchdog)
     finally:
+        watchdog.done()
         wall = time.perf_counter() - started
-        stats.close()
-        for logger in (jsonl, sqlite):
-            logger.close()
-    summary = {
-        "status": status,
-        "success": status == "SUCCESS",
-        "ticks": ticks,
-        "wall_time_s": round(wall, 6),
-        "error": error,
-        "tree_id": tree.tree_id,
-    }
-    summary.update(extra_summary or {})
-    if summarize is not None:
-        try:
-            summary.update(summarize(status))
-        except Exception as exc:  # never lose the summary to a failing report
-            summary["summary_error"] = f"{type(exc).__name__}: {exc}"
-    summary["blackboard"] = {k: json_safe(v) for k, v in tree.root_blackboard.items()}
-    summary["node_statistics"] = {
+        with stops.deferred():
+            stats.close()
+            for logger in (jsonl, sqlite):
+                with contextlib.suppress(Exception):
+                    logger.close()
+    statistics = {
         path: {"ticks": s.tick_count, "success": s.success_count, "failure": s.failure_count,
                "skipped": s.skip_count}
         for path, s in stats.statistics.items()
     }  # fmt: skip
-    folder.write_json("summary.json", summary)
-    return RunOutcome(status, ticks, wall, error, summary)
+    return LoopResult(status, ticks, wall, error, statistics, signal_name, stuck)
 
 
-def _halt_quietly(tree: Tree) -> None:
-    with contextlib.suppress(Exception):  # the run is already failing: keep the first error
-        tree.halt_tree()
+def _halt(tree: Tree, stops: StopSignals, watchdog: TickWatchdog) -> None:
+    """Halt every RUNNING node; the watchdog watches halting as it watches a tick."""
+    watchdog.watch()
+    with stops.deferred(), contextlib.suppress(Exception):
+        tree.halt_tree()  # the run is already stopping: keep the first error
+    watchdog.done()
+
+
+def _write_traceback(folder: RunFolder) -> None:
+    with contextlib.suppress(OSError):
+        folder.file("traceback.txt").write_text(
+            "".join(traceback.format_exception(*sys.exc_info())), encoding="utf-8"
+        )

@@ -7,35 +7,29 @@ from pathlib import Path
 
 import pytest
 
-from clothbt.bt import BehaviorTreeFactory
-from clothbt.config import load_robot, load_scene
-from clothbt.nodes import register_task_nodes
-from clothbt.runner import Progress, RunFolder, run_in_simulation
+from clothbt.runner import RunRequest
+from clothbt.runner import run as run_request
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENES = Path(__file__).parent / "scenes"
 
 
-class _Quiet(Progress):
-    def update(self, *args, **kwargs) -> None:
-        pass
-
-
-def simulate(tree: str | Path, scene: str, tmp_path: Path, *, robot: str = "a1_gluon",
-             tree_text: str | None = None, **options) -> dict:  # fmt: skip
-    """Run a tree in simulation; returns summary.json (as the CLI would write it)."""
-    factory = BehaviorTreeFactory()
-    register_task_nodes(factory)
+def simulate(tree: str | Path | None, scene: str, tmp_path: Path, *, robot: str = "a1_gluon",
+             tree_text: str | None = None, noise_std: float = 0.0, **options) -> dict:  # fmt: skip
+    """Run a tree in simulation through `clothbt.runner.run`; returns summary.json."""
     if tree_text is not None:
-        factory.register_behavior_tree_from_text(tree_text)
+        tree_file = tmp_path / "tree.xml"
+        tree_file.write_text(tree_text)
     else:
-        factory.register_behavior_tree_from_file(ROOT / "trees" / tree)
+        tree_file = ROOT / "trees" / str(tree)
     scene_path = SCENES / scene if (SCENES / scene).exists() else ROOT / "scenes" / scene
-    folder = RunFolder("e2e", path=tmp_path / "run")
     options.setdefault("features", "ground_truth")
-    run_in_simulation(factory, folder, load_robot(ROOT / "robots" / f"{robot}.yaml"),
-                      load_scene(scene_path), progress=_Quiet(), **options)  # fmt: skip
-    return json.loads((folder.path / "summary.json").read_text())
+    request = RunRequest(
+        tree_file=tree_file, robot_file=ROOT / "robots" / f"{robot}.yaml", scene_file=scene_path,
+        out_dir=tmp_path / "run", noise_m=noise_std, **options,
+    )  # fmt: skip
+    outcome = run_request(request)
+    return json.loads((outcome.folder / "summary.json").read_text())
 
 
 @pytest.fixture

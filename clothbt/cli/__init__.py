@@ -1,0 +1,26 @@
+"""The `clothbt` command line, one module per command (group): validate, nodes, run,
+plot, schema."""
+
+from __future__ import annotations
+
+import sys
+
+from . import nodes as _nodes  # noqa: F401  (registers the command)
+from . import plot as _plot  # noqa: F401
+from . import run as _run  # noqa: F401
+from . import schema as _schema  # noqa: F401
+from . import validate as _validate  # noqa: F401
+from ._common import app, fail, make_factory
+
+__all__ = ["app", "fail", "main", "make_factory"]
+
+
+def main() -> None:
+    try:
+        app()
+    except KeyboardInterrupt:
+        sys.exit(130)
+
+
+if __name__ == "__main__":
+    main()
