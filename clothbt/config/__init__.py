@@ -24,6 +24,7 @@ from ._scene import (
     TableConfig,
 )
 from ._types import PlanarPose, Pose3D, resolve_path
+from ._yaml import read_yaml_file
 
 __all__ = [
     "ArmConfig",
@@ -48,6 +49,7 @@ __all__ = [
     "TableConfig",
     "load_robot",
     "load_scene",
+    "read_yaml_file",
     "resolve_path",
     "robot_json_schema",
     "scene_json_schema",

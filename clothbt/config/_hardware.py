@@ -35,7 +35,7 @@ ImportPath = Annotated[
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 class DeviceOptions(_Strict):
@@ -61,14 +61,21 @@ class HardwareConfig(_Strict):
     features: ImportPath = Field(description="implements clothbt.adapters.FeatureSensor")
     options: DeviceOptions = Field(default_factory=DeviceOptions)
     watchdog_timeout_s: float = Field(
-        default=0.5, gt=0.0, description="s without a tree tick before base and arm are stopped"
+        default=0.5,
+        gt=0.0,
+        le=60.0,
+        description="s without a tree tick before base and arm are stopped",
     )
     command_timeout_s: float | None = Field(
         default=0.5,
         gt=0.0,
+        le=60.0,
         description="s a non-zero velocity command may go unrefreshed before base and arm are "
         "stopped; null disables the check",
     )
     watchdog_period_s: float = Field(
-        default=0.02, gt=0.0, description="s between watchdog checks on the background thread"
+        default=0.02,
+        gt=0.0,
+        le=10.0,
+        description="s between watchdog checks on the background thread",
     )

@@ -3,17 +3,18 @@
 from __future__ import annotations
 
 import difflib
+import functools
 import types
 import typing
 from pathlib import Path
 from typing import Any, TypeVar
 
-import yaml
 from pydantic import BaseModel, ValidationError
 
 from ._errors import ConfigError, ConfigProblem
 from ._robot import RobotConfig
 from ._scene import SceneConfig
+from ._yaml import read_yaml_file
 
 ModelT = TypeVar("ModelT", bound=BaseModel)
 
@@ -38,17 +39,7 @@ def scene_json_schema() -> dict[str, Any]:
 
 def _load(path: Path, model: type[ModelT]) -> ModelT:
     shown = str(path)
-    if not path.is_file():
-        raise ConfigError(shown, [ConfigProblem("", f"file not found ({path.resolve()})")])
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
-        reason = getattr(exc, "problem", None) or str(exc)
-        raise ConfigError(shown, [ConfigProblem("", f"{where}invalid YAML: {reason}")]) from None
-    except UnicodeDecodeError as exc:
-        raise ConfigError(shown, [ConfigProblem("", f"not UTF-8 text: {exc}")]) from None
+    data = read_yaml_file(path, shown)
     if not isinstance(data, dict):
         kind = "empty" if data is None else f"a {type(data).__name__}"
         raise ConfigError(shown, [ConfigProblem("", f"expected a mapping of keys, got {kind}")])
@@ -71,29 +62,122 @@ def _field_path(loc: tuple[int | str, ...]) -> str:
     return text
 
 
+MAX_SHOWN_INPUT_CHARS = 60
+
+
+def _shown(value: Any) -> str:
+    """repr of a value from the file, cut short (a hostile file's values can be huge)."""
+    if isinstance(value, (dict, list, tuple)) and len(value) > 8:
+        return f"a {type(value).__name__} of {len(value)} items"
+    text = repr(value)
+    if len(text) > MAX_SHOWN_INPUT_CHARS:
+        text = f"{text[: MAX_SHOWN_INPUT_CHARS - 3]}... ({len(text)} characters)"
+    return text
+
+
 def _problem(model: type[BaseModel], err: Any) -> ConfigProblem:
     loc = tuple(err["loc"])
     kind = err["type"]
     ctx = err.get("ctx") or {}
-    got = err.get("input")
+    got = _shown(err.get("input"))
     if kind == "extra_forbidden":
         return ConfigProblem(_field_path(loc), _unknown_key(model, loc))
     if kind == "missing":
         return ConfigProblem(_field_path(loc), "missing required field")
     if kind in ("greater_than", "greater_than_equal", "less_than", "less_than_equal"):
-        op = {"greater_than": ">", "greater_than_equal": ">=", "less_than": "<"}.get(kind, "<=")
-        bound = next(iter(ctx.values()), "?")
-        shown = f"{bound:g}" if isinstance(bound, float) else bound
-        return ConfigProblem(_field_path(loc), f"must be {op} {shown} (got {got!r})")
+        allowed = _range_at(model, loc)
+        if allowed is None:
+            op = {"greater_than": ">", "greater_than_equal": ">=", "less_than": "<"}.get(kind, "<=")
+            allowed = f"{op} {_number(next(iter(ctx.values()), '?'))}"
+        return ConfigProblem(_field_path(loc), f"must be {allowed} (got {got})")
     if kind == "value_error":
         message = str(ctx.get("error", err["msg"]))
         return ConfigProblem(_field_path(loc), message)
     if kind in ("too_short", "too_long"):
-        return ConfigProblem(_field_path(loc), f"{err['msg'].lower()} (got {got!r})")
+        return ConfigProblem(_field_path(loc), f"{err['msg'].lower()} (got {got})")
+    if kind == "finite_number":
+        allowed = _range_at(model, loc)
+        within = f" {allowed}" if allowed else ""
+        return ConfigProblem(_field_path(loc), f"must be a finite number{within} (got {got})")
     if err["msg"].startswith("Input should be "):
         expected = err["msg"].removeprefix("Input should be ").rstrip(".")
-        return ConfigProblem(_field_path(loc), f"expected {expected} (got {got!r})")
-    return ConfigProblem(_field_path(loc), f"{err['msg']} (got {got!r})")
+        return ConfigProblem(_field_path(loc), f"expected {expected} (got {got})")
+    return ConfigProblem(_field_path(loc), f"{err['msg']} (got {got})")
+
+
+def _number(value: Any) -> str:
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def _range_at(model: type[BaseModel], loc: tuple[int | str, ...]) -> str | None:
+    """'in [low, high]' for the field at `loc`, read from the model's JSON schema (the
+    bounds it documents are the bounds it checks)."""
+    schema = _json_schema(model)
+    definitions = schema.get("$defs", {})
+    node: Any = schema
+    for part in loc:
+        node = _schema_step(node, part, definitions)
+        if node is None:
+            return None
+    node = _numeric(node, definitions)
+    if node is None:
+        return None
+    low, low_open = node.get("minimum"), False
+    if low is None and "exclusiveMinimum" in node:
+        low, low_open = node["exclusiveMinimum"], True
+    high, high_open = node.get("maximum"), False
+    if high is None and "exclusiveMaximum" in node:
+        high, high_open = node["exclusiveMaximum"], True
+    if low is None or high is None:
+        return None
+    return (f"in {'(' if low_open else '['}{_number(low)}, {_number(high)}"
+            f"{')' if high_open else ']'}")  # fmt: skip
+
+
+@functools.cache
+def _json_schema(model: type[BaseModel]) -> dict[str, Any]:
+    return model.model_json_schema()
+
+
+def _resolve(node: Any, definitions: dict[str, Any]) -> Any:
+    while isinstance(node, dict) and "$ref" in node:
+        node = definitions.get(node["$ref"].rsplit("/", 1)[-1])
+    return node
+
+
+def _alternatives(node: Any, definitions: dict[str, Any]) -> list[Any]:
+    node = _resolve(node, definitions)
+    if not isinstance(node, dict):
+        return []
+    options = node.get("anyOf") or node.get("oneOf")
+    if options:
+        return [_resolve(option, definitions) for option in options]
+    return [node]
+
+
+def _schema_step(node: Any, part: int | str, definitions: dict[str, Any]) -> Any:
+    for option in _alternatives(node, definitions):
+        if isinstance(part, int):
+            items = option.get("prefixItems")
+            if items and part < len(items):
+                return items[part]
+            if isinstance(option.get("items"), dict):
+                return option["items"]
+        else:
+            if part in option.get("properties", {}):
+                return option["properties"][part]
+            if isinstance(option.get("additionalProperties"), dict):
+                return option["additionalProperties"]
+    if isinstance(part, str) and part.isdigit():  # a dict keyed by int
+        return _schema_step(node, int(part), definitions)
+    return None
+
+
+def _numeric(node: Any, definitions: dict[str, Any]) -> dict[str, Any] | None:
+    for option in _alternatives(node, definitions):
+        if option.get("type") in ("number", "integer"):
+            return option
+    return None
 
 
 def _unknown_key(model: type[BaseModel], loc: tuple[int | str, ...]) -> str:

@@ -10,13 +10,15 @@ from __future__ import annotations
 import math
 from typing import Annotated
 
-from pydantic import AfterValidator, Field, model_validator
+from pydantic import Field, model_validator
 
 from ._types import (
+    Angle,
+    Duration,
     ExistingFile,
-    NonNegativeFloat,
+    Friction,
+    Name,
     PlanarPose,
-    PositiveFloat,
     PositiveVec2,
     SourcedModel,
     StrictModel,
@@ -24,37 +26,38 @@ from ._types import (
     Vec3,
 )
 
-
-def _in_unit_interval(value: float) -> float:
-    if not 0.0 <= value <= 1.0:
-        raise ValueError(f"must be in [0, 1] (got {value})")
-    return value
-
-
-Unit = Annotated[float, AfterValidator(_in_unit_interval)]
+Unit = Annotated[float, Field(ge=0.0, le=1.0)]
 UV = tuple[Unit, Unit]
-GridCount = Annotated[int, Field(ge=2)]
+MAX_GRID_SIDE = 200
+MAX_GRID_VERTICES = 10_000  # PyBullet's cloth beyond it is far too slow to run a task on
+GridCount = Annotated[int, Field(ge=2, le=MAX_GRID_SIDE)]
+Radius = Annotated[float, Field(gt=0.0, le=5.0)]  # m
+MAX_FEATURES = 50  # the ArUco dictionary DICT_4X4_50 has 50 markers
+MAX_SEED = 2**32 - 1
 
 
 class TableConfig(StrictModel):
     """A solid box standing on the ground; `size` is its top surface (m)."""
 
     size: PositiveVec2
-    height: PositiveFloat = Field(description="m, height of the top surface")
+    height: float = Field(gt=0.0, le=5.0, description="m, height of the top surface")
     position: Vec2 = (0.0, 0.0)
-    yaw: float = 0.0
-    friction: NonNegativeFloat = 0.5
+    yaw: Angle = 0.0
+    friction: Friction = 0.5
 
 
 class ClothPhysics(StrictModel):
     """Mass-spring parameters (PyBullet `loadSoftBody`). The defaults are stable at the
     default time step; at 1/240 s elastic stiffness above about 750 explodes."""
 
-    elastic_stiffness: PositiveFloat = 100.0
-    damping_stiffness: NonNegativeFloat = 0.1
-    bending_stiffness: NonNegativeFloat = 2.0
+    elastic_stiffness: float = Field(default=100.0, gt=0.0, le=1e5)
+    damping_stiffness: float = Field(default=0.1, ge=0.0, le=1e4)
+    bending_stiffness: float = Field(default=2.0, ge=0.0, le=1e5)
     use_bending_springs: bool = True
-    collision_margin: PositiveFloat = Field(default=0.005, description="m")
+    collision_margin: float = Field(default=0.005, gt=0.0, le=0.1, description="m")
+
+
+Displacement = Annotated[float, Field(ge=-20.0, le=20.0)]  # m
 
 
 class Perturbation(StrictModel):
@@ -65,13 +68,15 @@ class Perturbation(StrictModel):
     `pin_radius` of each `pin` point (uv) is held where it lies meanwhile (a second hand)."""
 
     grasp: UV
-    move: Vec2
-    lift: NonNegativeFloat = 0.0
-    turn: float = Field(default=0.0, description="rad, yaw of the held part about the grasp point")
-    pin: list[UV] = Field(default_factory=list, description="uv points held still during the move")
-    pin_radius: PositiveFloat = Field(default=0.05, description="m, cloth held around each pin")
-    duration: PositiveFloat = 2.0
-    radius: PositiveFloat = Field(
+    move: tuple[Displacement, Displacement]
+    lift: float = Field(default=0.0, ge=0.0, le=5.0, description="m")
+    turn: Angle = Field(default=0.0, description="rad, yaw of the held part about the grasp point")
+    pin: list[UV] = Field(
+        default_factory=list, max_length=20, description="uv points held still during the move"
+    )
+    pin_radius: Radius = Field(default=0.05, description="m, cloth held around each pin")
+    duration: Duration = Field(default=2.0, description="s")
+    radius: Radius = Field(
         default=0.02, description="m, cloth held within this distance of the grasp point"
     )
 
@@ -79,23 +84,37 @@ class Perturbation(StrictModel):
 class ClothConfig(StrictModel):
     size: PositiveVec2 = Field(description="m, along the cloth x and y")
     resolution: tuple[GridCount, GridCount] = Field(description="grid vertices along x, y")
-    mass: PositiveFloat = Field(description="kg, whole cloth")
-    friction: NonNegativeFloat = 0.5
+    mass: float = Field(gt=0.0, le=100.0, description="kg, whole cloth")
+    friction: Friction = 0.5
     pose: PlanarPose = Field(
         default_factory=PlanarPose, description="spread cloth centre on the table: the targets"
     )
-    initial: list[Perturbation] = Field(default_factory=list)
-    settle_time: NonNegativeFloat = Field(
-        default=3.0, description="s simulated after the perturbations before the task starts"
-    )
+    initial: list[Perturbation] = Field(default_factory=list, max_length=20)
+    settle_time: float = Field(
+        default=3.0, ge=0.0, le=60.0,
+        description="s simulated after the perturbations before the task starts",
+    )  # fmt: skip
     physics: ClothPhysics = Field(default_factory=ClothPhysics)
     texture: ExistingFile | None = Field(default=None, description="image mapped by the uv")
 
+    @model_validator(mode="after")
+    def _grid_not_too_fine(self) -> ClothConfig:
+        nx, ny = self.resolution
+        if nx * ny > MAX_GRID_VERTICES:
+            raise ValueError(
+                f"resolution: {nx} x {ny} = {nx * ny} vertices; at most {MAX_GRID_VERTICES} "
+                "(PyBullet's cloth gets far too slow)"
+            )
+        return self
+
 
 class FeatureConfig(StrictModel):
-    id: int = Field(ge=0)
+    id: int = Field(ge=0, le=10_000)
     uv: UV
-    marker: int = Field(ge=0, description="ArUco id (DICT_4X4_50)")
+    marker: int = Field(ge=0, lt=MAX_FEATURES, description="ArUco id (DICT_4X4_50)")
+
+
+Pixels = Annotated[int, Field(ge=1, le=4096)]
 
 
 class CameraConfig(StrictModel):
@@ -103,45 +122,48 @@ class CameraConfig(StrictModel):
     look_at: Vec3
     up: Vec3 = Field(default=(0.0, 1.0, 0.0), description="image 'up' direction in the world")
     fov_deg: float = Field(gt=0.0, lt=180.0, description="vertical field of view, degrees")
-    resolution: tuple[Annotated[int, Field(gt=0)], Annotated[int, Field(gt=0)]] = Field(
-        description="pixels, width x height"
-    )
-    rate_hz: PositiveFloat
+    resolution: tuple[Pixels, Pixels] = Field(description="pixels, width x height")
+    rate_hz: float = Field(ge=0.1, le=1000.0, description="Hz, images per second: the tick rate")
 
 
 class SimulationConfig(StrictModel):
     """Physics stepping and the health limits beyond which a run stops with an error."""
 
-    timestep: PositiveFloat = Field(default=1.0 / 240.0, description="s")
-    max_vertex_speed: PositiveFloat = Field(default=10.0, description="m/s")
-    max_edge_stretch: PositiveFloat = Field(
-        default=3.0, description="ratio of an edge's length to its rest length"
+    timestep: float = Field(default=1.0 / 240.0, ge=1e-4, le=0.05, description="s")
+    max_vertex_speed: float = Field(default=10.0, gt=0.0, le=1000.0, description="m/s")
+    max_edge_stretch: float = Field(
+        default=3.0, gt=1.0, le=100.0, description="ratio of an edge's length to its rest length"
     )
     health_check_interval: int = Field(
-        default=4, ge=1, description="physics steps between two cloth health checks"
+        default=4, ge=1, le=1000, description="physics steps between two cloth health checks"
     )
 
 
 class SceneConfig(SourcedModel):
     """A scene file. Paths are resolved (absolute) after loading."""
 
-    description: str = ""
+    description: str = Field(default="", max_length=10_000)
     table: TableConfig
     cloth: ClothConfig
-    features: list[FeatureConfig] = Field(min_length=1)
-    targets: dict[int, Vec2] = Field(
-        default_factory=dict, description="m, world xy per feature id; default: spread cloth"
+    features: list[FeatureConfig] = Field(min_length=1, max_length=MAX_FEATURES)
+    targets: dict[Annotated[int, Field(ge=0, le=10_000)], Vec2] = Field(
+        default_factory=dict,
+        max_length=MAX_FEATURES,
+        description="m, world xy per feature id; default: spread cloth",
     )
-    tolerance: PositiveFloat = Field(description="m, xy distance at which a feature is at target")
+    tolerance: float = Field(
+        gt=0.0, le=10.0, description="m, xy distance at which a feature is at target"
+    )
     camera: CameraConfig
     robot_start: PlanarPose = Field(default_factory=PlanarPose)
-    robot_start_for: dict[str, PlanarPose] = Field(
+    robot_start_for: dict[Name, PlanarPose] = Field(
         default_factory=dict,
+        max_length=100,
         description="start pose per robot name, where a robot's size needs another one",
     )
-    safe_distance: NonNegativeFloat = Field(description="m between base footprint and table")
-    max_time: PositiveFloat = Field(description="s of simulated time before giving up")
-    seed: int = Field(default=0, ge=0)
+    safe_distance: float = Field(ge=0.0, le=10.0, description="m between base footprint and table")
+    max_time: float = Field(gt=0.0, le=1e5, description="s of simulated time before giving up")
+    seed: int = Field(default=0, ge=0, le=MAX_SEED)
     simulation: SimulationConfig = Field(default_factory=SimulationConfig)
 
     @model_validator(mode="after")

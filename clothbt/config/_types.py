@@ -11,17 +11,32 @@ from pydantic import AfterValidator, BaseModel, ConfigDict, Field, PrivateAttr, 
 
 PYBULLET_DATA_PREFIX = "pybullet_data/"
 
+# Every number in a robot or scene file is finite (no .nan, no .inf) and within a range the
+# JSON schema states: a value outside it is a typo, and some would hang or exhaust a run.
+MAX_COORDINATE_M = 100.0  # |x|, |y|, |z| of a position in the world or a robot frame
+MAX_ANGLE_RAD = 10.0  # |angle| of a yaw, roll, pitch or joint (a bit over 1.5 turns)
+MAX_EXTENT_M = 20.0  # a table, a cloth, a footprint
+MAX_NAME_CHARS = 200
+MAX_PATH_CHARS = 1024
+MAX_PATH_PART_CHARS = 255
+
 PositiveFloat = Annotated[float, Field(gt=0.0)]
 NonNegativeFloat = Annotated[float, Field(ge=0.0)]
-Vec2 = tuple[float, float]
-Vec3 = tuple[float, float, float]
-PositiveVec2 = tuple[PositiveFloat, PositiveFloat]
+Coordinate = Annotated[float, Field(ge=-MAX_COORDINATE_M, le=MAX_COORDINATE_M)]
+Angle = Annotated[float, Field(ge=-MAX_ANGLE_RAD, le=MAX_ANGLE_RAD)]
+Extent = Annotated[float, Field(gt=0.0, le=MAX_EXTENT_M)]
+Friction = Annotated[float, Field(ge=0.0, le=10.0)]
+Duration = Annotated[float, Field(gt=0.0, le=600.0)]  # s, a motion or a wait
+Name = Annotated[str, Field(min_length=1, max_length=MAX_NAME_CHARS)]
+Vec2 = tuple[Coordinate, Coordinate]
+Vec3 = tuple[Coordinate, Coordinate, Coordinate]
+PositiveVec2 = tuple[Extent, Extent]
 
 
 class StrictModel(BaseModel):
     """Unknown keys are errors; models are immutable once loaded."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 def resolve_path(text: str, base_dir: Path | None) -> Path:
@@ -39,9 +54,19 @@ def resolve_path(text: str, base_dir: Path | None) -> Path:
 
 
 def _existing_file(value: str, info: ValidationInfo) -> str:
+    if len(value) > MAX_PATH_CHARS:
+        raise ValueError(f"a path of {len(value)} characters (at most {MAX_PATH_CHARS})")
+    longest = max((len(part) for part in value.replace("\\", "/").split("/")), default=0)
+    if longest > MAX_PATH_PART_CHARS:
+        raise ValueError(f"a file or folder name of {longest} characters in the path (at most "
+                         f"{MAX_PATH_PART_CHARS})")  # fmt: skip
     base_dir = (info.context or {}).get("base_dir")
-    path = resolve_path(value, Path(base_dir) if base_dir is not None else None)
-    if not path.is_file():
+    try:
+        path = resolve_path(value, Path(base_dir) if base_dir is not None else None)
+        found = path.is_file()
+    except (OSError, RuntimeError) as exc:  # RuntimeError: a symlink loop on Python < 3.13
+        raise ValueError(f"cannot use the path '{value}': {exc}") from None
+    if not found:
         raise ValueError(f"file not found: {path} (written as '{value}')")
     return str(path)
 
@@ -65,11 +90,11 @@ class Pose3D(StrictModel):
     """A rigid transform: translation (m) then roll-pitch-yaw (rad, fixed axes x, y, z)."""
 
     xyz: Vec3 = (0.0, 0.0, 0.0)
-    rpy: Vec3 = (0.0, 0.0, 0.0)
+    rpy: tuple[Angle, Angle, Angle] = (0.0, 0.0, 0.0)
 
 
 class PlanarPose(StrictModel):
     """A pose in the ground plane: position x, y (m) and heading yaw (rad) about +z."""
 
     position: Vec2 = (0.0, 0.0)
-    yaw: float = 0.0
+    yaw: Angle = 0.0

@@ -56,13 +56,13 @@ SCENE_CASES = [
     (
         "negative size",
         _set(GOOD_SCENE, "cloth.size.0", -0.1),
-        "cloth.size[0]: must be > 0 (got -0.1)",
+        "cloth.size[0]: must be in (0, 20] (got -0.1)",
     ),
-    ("zero size", _set(GOOD_SCENE, "table.size.1", 0), "table.size[1]: must be > 0 (got 0)"),
+    ("zero size", _set(GOOD_SCENE, "table.size.1", 0), "table.size[1]: must be in (0, 20] (got 0)"),
     (
         "too few grid vertices",
         _set(GOOD_SCENE, "cloth.resolution.0", 1),
-        "cloth.resolution[0]: must be >= 2 (got 1)",
+        "cloth.resolution[0]: must be in [2, 200] (got 1)",
     ),
     (
         "uv outside [0, 1]",
@@ -149,12 +149,12 @@ ROBOT_CASES = [
     (
         "zero speed limit",
         _set(GOOD_ROBOT, "arm.max_joint_velocity.2", 0.0),
-        "arm.max_joint_velocity[2]: must be > 0 (got 0.0)",
+        "arm.max_joint_velocity[2]: must be in (0, 50] (got 0.0)",
     ),
     (
         "negative grasp region",
         _set(GOOD_ROBOT, "gripper.grasp_region.size.2", -0.03),
-        "gripper.grasp_region.size[2]: must be > 0 (got -0.03)",
+        "gripper.grasp_region.size[2]: must be in (0, 1] (got -0.03)",
     ),
 ]
 
@@ -189,8 +189,8 @@ def test_several_problems_fit_in_two_lines(tmp_path: Path):
     assert len(error.problems) == 3
     lines = str(error).splitlines()
     assert len(lines) == 2
-    assert "cloth.mass: must be > 0 (got -1)" in lines[0]
-    assert "tolerance: must be > 0 (got 0)" in lines[1]
+    assert "cloth.mass: must be in (0, 100] (got -1)" in lines[0]
+    assert "tolerance: must be in (0, 10] (got 0)" in lines[1]
 
 
 @pytest.mark.parametrize(
@@ -199,7 +199,7 @@ def test_several_problems_fit_in_two_lines(tmp_path: Path):
         ("table: [1, 2\n", "invalid YAML"),
         ("- just\n- a list\n", "expected a mapping of keys, got a list"),
         ("", "expected a mapping of keys, got empty"),
-        ("a: !!python/object:os.system ls\n", "invalid YAML"),
+        ("a: !!python/object:os.system ls\n", "YAML tags (!!python/object:os.system) are not"),
     ],
 )
 def test_unreadable_files(tmp_path: Path, text: str, expected: str):

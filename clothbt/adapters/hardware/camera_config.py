@@ -22,10 +22,9 @@ from pathlib import Path
 from typing import Annotated
 
 import numpy as np
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from clothbt.config import ConfigError, ConfigProblem
+from clothbt.config import ConfigError, ConfigProblem, read_yaml_file
 from clothbt.perception import PerceptionError, PinholeCamera, look_at_rotation
 
 Vec3 = tuple[float, float, float]
@@ -111,12 +110,7 @@ def load_camera_config(path: str | Path) -> HardwareCameraConfig:
     """
     file = Path(path)
     shown = str(file)
-    if not file.is_file():
-        raise ConfigError(shown, [ConfigProblem("", f"file not found ({file.resolve()})")])
-    try:
-        data = yaml.safe_load(file.read_text(encoding="utf-8"))
-    except (yaml.YAMLError, UnicodeDecodeError) as exc:
-        raise ConfigError(shown, [ConfigProblem("", f"not a readable YAML file: {exc}")]) from None
+    data = read_yaml_file(file, shown)  # bounded: size, depth, aliases; plain YAML only
     if not isinstance(data, dict):
         raise ConfigError(shown, [ConfigProblem("", "expected a mapping of keys")])
     try:
