@@ -105,13 +105,17 @@ def _located(exc: BehaviorTreeError, path: Path) -> str:
 @app.command()
 def nodes(
     format: NodesFormat = typer.Option(NodesFormat.table, "--format", help="Output format."),
-    include_builtin: bool = typer.Option(
-        True, "--builtin/--no-builtin", help="List the BT.CPP built-in nodes too."
+    builtin: bool = typer.Option(
+        None,
+        "--builtin/--no-builtin",
+        help="List the BT.CPP built-in nodes too (default: yes, but not in the xml model, "
+        "which Groot2 reads as BT.CPP writes it: without the built-ins it knows).",
     ),
     plugins: list[Path] = PluginsOption,
 ) -> None:
     """List every registered node with its kind, ports and origin."""
     factory = make_factory(plugins)
+    include_builtin = builtin if builtin is not None else format is not NodesFormat.xml
     if format is NodesFormat.xml:
         typer.echo(factory.tree_nodes_model_xml(include_builtin=include_builtin), nl=False)
         return

@@ -174,6 +174,9 @@ def test_nodes_formats(tmp_path):
     assert repeat["ports"][0]["name"] == "num_cycles" and repeat["ports"][0]["type"] == "int"
     xml = runner.invoke(app, ["nodes", "--format", "xml"]).output
     assert xml.startswith('<root BTCPP_format="4">') and "<TreeNodesModel>" in xml
+    assert '<Decorator ID="Repeat">' not in xml  # as BT.CPP: Groot2 knows the built-ins
+    assert '<input_port name="gain" type="double" default="3.5">' in xml
+    xml = runner.invoke(app, ["nodes", "--format", "xml", "--builtin"]).output
     assert '<Decorator ID="Repeat">' in xml
 
 

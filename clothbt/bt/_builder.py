@@ -202,6 +202,7 @@ class TreeBuilder:
         self._uid += 1
         config = NodeConfig(blackboard, manifest, self.context, path, self._uid,
                             file=file, line=element.line)  # fmt: skip
+        config.attributes = attributes
         for port in ports.values():
             raw = element.attrib.get(port.name)
             if raw is None:

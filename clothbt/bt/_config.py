@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
+from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from ._clock import Clock, WallClock
@@ -121,11 +122,14 @@ POST_CONDITIONS = ("_onSuccess", "_onFailure", "_onHalted", "_post")
 CONDITION_ATTRIBUTES = PRE_CONDITIONS + POST_CONDITIONS
 
 
+_NO_ATTRIBUTES: Mapping[str, str] = MappingProxyType({})
+
+
 class NodeConfig:
     """Everything a node instance is configured with (built by the factory)."""
 
-    __slots__ = ("blackboard", "conditions", "context", "file", "inputs", "line", "manifest",
-                 "outputs", "path", "uid")  # fmt: skip
+    __slots__ = ("attributes", "blackboard", "conditions", "context", "file", "inputs", "line",
+                 "manifest", "outputs", "path", "uid")  # fmt: skip
 
     def __init__(
         self, blackboard: Blackboard, manifest: NodeManifest, context: TreeContext,
@@ -141,6 +145,8 @@ class NodeConfig:
         self.inputs: dict[str, InputBinding] = {}
         self.outputs: dict[str, str] = {}
         self.conditions: Conditions | None = None
+        # The XML attributes as written (Groot2's tree XML repeats them).
+        self.attributes: Mapping[str, str] = _NO_ATTRIBUTES
 
     @property
     def registration_id(self) -> str:

@@ -235,7 +235,9 @@ class BehaviorTreeFactory:
         builder = TreeBuilder(self._manifests, self._trees, self._subtree_models, context,
                               parse_script)  # fmt: skip
         root = builder.build(tree_id, blackboard)
-        return Tree(root, builder.nodes, blackboard, context, tree_id)
+        tree = Tree(root, builder.nodes, blackboard, context, tree_id)
+        tree.manifests = dict(self._manifests)  # BT.CPP's tree.manifests (Groot2's model)
+        return tree
 
     def create_tree_from_text(
         self, xml_text: str, blackboard: Blackboard | None = None, clock: Clock | None = None,
@@ -257,8 +259,7 @@ class BehaviorTreeFactory:
     # -- models ------------------------------------------------------------------------
     def tree_nodes_model_xml(self, include_builtin: bool = False) -> str:
         """The Groot2 <TreeNodesModel> of the registered nodes (user nodes by default)."""
-        manifests = [m for m in self._manifests.values() if include_builtin or not m.builtin]
-        return write_tree_nodes_model(manifests)
+        return write_tree_nodes_model(self._manifests.values(), include_builtin)
 
     # -- plugins -----------------------------------------------------------------------
     def load_entry_point_plugins(self, group: str = "clothbt.nodes") -> list[Any]:

@@ -12,6 +12,7 @@ if TYPE_CHECKING:
     from ._blackboard import Blackboard
     from ._clock import Clock
     from ._config import TreeContext
+    from ._manifest import NodeManifest
     from ._node import TreeNode
 
 # callback(timestamp_s, node, previous_status, new_status)
@@ -33,6 +34,8 @@ class Tree:
         self._subscribers: list[TransitionCallback] = []
         self._monitors: list[TickCallback] = []
         self._by_path = {node.path: node for node in nodes}
+        # Every node model registered when the tree was created (the factory's).
+        self.manifests: dict[str, NodeManifest] = {}
 
     @property
     def clock(self) -> Clock:

@@ -100,6 +100,6 @@ def test_a_robot_node_without_a_robot_says_which_backend_to_use():
 def test_cloth_nodes_are_in_the_exported_model_with_port_descriptions():
     model = factory().tree_nodes_model_xml()
     assert '<Action ID="DeformationControl">' in model
-    assert '<input_port name="gain" type="float" default="3.5">K, 1/s</input_port>' in model
+    assert '<input_port name="gain" type="double" default="3.5">K, 1/s</input_port>' in model
     assert '<Condition ID="IsClothFlattened">' in model
-    assert '<output_port name="grasp_point" type="list[float]">' in model
+    assert '<output_port name="grasp_point" type="std::vector&lt;double&gt;">' in model
