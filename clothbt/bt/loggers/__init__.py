@@ -5,12 +5,13 @@ with SqliteLogger(tree, "run.db"), TreeObserver(tree) as stats:
 """
 
 from .base import StatusChangeLogger
+from .btlog import BtlogFileLogger
 from .console import ConsoleLogger
 from .jsonl import JsonlFileLogger
 from .sqlite import SqliteLogger
 from .statistics import NodeStatistics, TreeObserver
 
 __all__ = [
-    "ConsoleLogger", "JsonlFileLogger", "NodeStatistics", "SqliteLogger",
+    "BtlogFileLogger", "ConsoleLogger", "JsonlFileLogger", "NodeStatistics", "SqliteLogger",
     "StatusChangeLogger", "TreeObserver",
 ]  # fmt: skip
