@@ -26,6 +26,7 @@ PROTOCOL = 1
 _MAX_OFFSET_US = (1 << 48) - 1
 # 6-byte timestamp (low 32 bits, high 16 bits), uid, status
 _TRANSITION = struct.Struct("<IHHB")
+_CODES = STATUS_CODES
 
 
 class BtlogFileLogger(StatusChangeLogger):
@@ -45,13 +46,17 @@ class BtlogFileLogger(StatusChangeLogger):
         self._write = self._file.write
         super().__init__(tree)
 
+    def _callback(self, timestamp, node, previous, status) -> None:
+        # The tree's observer, called for every transition: kept to the minimum.
+        if self.enabled and status is not SKIPPED:  # BT.CPP keeps a skipped node IDLE
+            offset = int((timestamp - self._start_s) * 1e6 + 0.5)
+            if not 0 <= offset <= _MAX_OFFSET_US:
+                offset = 0 if offset < 0 else _MAX_OFFSET_US
+            self._write(self._pack(offset & 0xFFFFFFFF, offset >> 32, node.uid & 0xFFFF,
+                                   _CODES[status]))  # fmt: skip
+
     def on_transition(self, timestamp, node, previous, status) -> None:
-        if status is SKIPPED:  # BT.CPP keeps a skipped node IDLE: no transition
-            return
-        offset = round((timestamp - self._start_s) * 1e6)
-        offset = 0 if offset < 0 else min(offset, _MAX_OFFSET_US)
-        self._write(self._pack(offset & 0xFFFFFFFF, offset >> 32, node.uid & 0xFFFF,
-                               STATUS_CODES[status]))  # fmt: skip
+        self._callback(timestamp, node, previous, status)
 
     def flush(self) -> None:
         if not self._file.closed:
