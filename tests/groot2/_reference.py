@@ -49,18 +49,28 @@ class Step(StatefulActionNode):
         self.calls = 0  # k, never reset by a halt
         self.halts = 0
 
-    def _next(self) -> NodeStatus:
+    def _next(self, how: str) -> NodeStatus:
         tokens = self.get_input("seq").split(";")
         status = _TOKENS[tokens[self.calls % len(tokens)].strip()]
+        self._log(f"[step] {self.name} uid={self.uid} {how} k={self.calls} -> {status.name}")
         self.calls += 1
         self.set_output("count", self.calls)
         return status
 
-    on_start = _next
-    on_running = _next
+    def on_start(self) -> NodeStatus:
+        return self._next("onStart")
+
+    def on_running(self) -> NodeStatus:
+        return self._next("onRunning")
 
     def on_halted(self) -> None:
         self.halts += 1
+        self._log(f"[step] {self.name} uid={self.uid} onHalted")
+
+    def _log(self, line: str) -> None:
+        """What BT.CPP's recording runner printed, into a list given as `services`."""
+        if isinstance(self.services, list):
+            self.services.append(line)
 
 
 def step_factory() -> BehaviorTreeFactory:
@@ -69,8 +79,9 @@ def step_factory() -> BehaviorTreeFactory:
     return factory
 
 
-def reference_tree(xml_text: str, clock=None) -> Tree:
-    tree = step_factory().create_tree_from_text(xml_text, clock=clock or ManualClock())
+def reference_tree(xml_text: str, clock=None, log: list[str] | None = None) -> Tree:
+    factory = step_factory()
+    tree = factory.create_tree_from_text(xml_text, clock=clock or ManualClock(), services=log)
     tree.root_blackboard["x"] = 0
     tree.root_blackboard["y"] = 0
     return tree
