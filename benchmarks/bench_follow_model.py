@@ -14,6 +14,7 @@ and the model's (defaults, and the least-squares refit of its four lengths with 
 from __future__ import annotations
 
 import argparse
+import itertools
 import math
 import time
 from pathlib import Path
@@ -56,7 +57,8 @@ def measure(scene, drag: float) -> np.ndarray:
                 for k in range(1, steps + 1):
                     s = k / steps
                     lift = 0.01 * min(1.0, 5.0 * s)
-                    world.move_helper_and_step((tool + [*(direction * drag * s), lift]).tolist())
+                    step = np.array([*(direction * drag * s), lift])
+                    world.move_helper_and_step((tool + step).tolist())
                 moved = world.cloth_vertices()[:, :2] - start_vertices[:, :2]
                 offset = start_vertices[:, :2] - tool[:2]
                 distance = np.linalg.norm(offset, axis=1)
@@ -101,7 +103,7 @@ def main() -> None:
     )
     print(header + " |")
     print("|---" * (1 + len(SIDES)) + "|")
-    for low, high in zip(DISTANCE_BINS[:-1], DISTANCE_BINS[1:], strict=True):
+    for low, high in itertools.pairwise(DISTANCE_BINS):
         cells = []
         for _, c_low, c_high in SIDES:
             mask = (distance >= low) & (distance < high) & (cosine >= c_low) & (cosine < c_high)
@@ -115,8 +117,9 @@ def main() -> None:
         print(f"| {low:.1f}-{high:.1f} | " + " | ".join(cells) + " |")
     for name, model in models.items():
         rms = float(np.sqrt(np.mean((model.weight_at(distance, cosine) - weight) ** 2)))
-        print(f"{name}: pull {model.pull_length:.2f} m, side {model.side_length:.2f} m, push "
-              f"{model.push_length:.2f} m, range {model.range_length:.2f} m; rms {rms:.3f}")  # fmt: skip
+        lengths = (model.pull_length, model.side_length, model.push_length, model.range_length)
+        print(f"{name}: pull, side, push, range lengths " + ", ".join(f"{v:.2f}" for v in lengths)
+              + f" m; rms {rms:.3f}")  # fmt: skip
 
 
 if __name__ == "__main__":

@@ -125,8 +125,10 @@ def test_a_cloth_beyond_every_reach_is_reported_with_the_gap():
     stops = stops_around_table(keep_out, ARM_BASE, reach=0.62)
     targets = np.array(TARGETS) * 0.3
     s = state(targets + np.array([0.1, 0.0]), targets, rectangle(0.1, 0.0, 0.5, 0.2))
-    decision = plan_grasp(s, stops, far_table, current_xy=np.array([0.0, -1.9]),
-                          walking_distance=lambda a, b: walking_distance(keep_out, a, b))  # fmt: skip
+    decision = plan_grasp(
+        s, stops, far_table, current_xy=np.array([0.0, -1.9]),
+        walking_distance=lambda a, b: walking_distance(keep_out, a, b),
+    )  # fmt: skip
     assert decision.plan is None
     assert "within the arm's reach from any standing pose" in decision.reason
     gap = float(decision.reason.split("nearest lies ")[1].split(" m")[0])
