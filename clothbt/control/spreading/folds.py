@@ -9,39 +9,100 @@ The corner's unfolded place is predicted from the visible features: the rigid tr
 from the cloth frame (rest positions of the features) to the world that best fits them,
 weighted towards the features nearest the missing one. The fold line is the part of the
 outline nearest that predicted corner, fitted by a line; the folded corner itself (the
-flap's tip, lying on the cloth) is the predicted corner mirrored in the fold line. The plan
-grasps the flap a little inside its tip and lays it back: the grasped point is carried over
-the fold line to its mirror image, lifted on the way (the flap turns over about the line).
+flap's tip, lying on the cloth) is the predicted corner mirrored in the fold line, and the
+flap is the triangle of the tip and the two points where the fold line crosses the
+corner's edges. To lay it back the robot grasps the flap (its top layer) and carries the
+grasped point over the fold line to its mirror image, lifted on the way, so that the flap
+turns over about the line: the further from the line it grasps, the more of the flap it
+turns; `flap_grasp` picks the point furthest from the line that one standing stop reaches
+together with its mirror image. A flap grasped short of its tip is laid back in part: the
+fold is then smaller and nearer its corner, and the next pass grasps further (measured on
+the simulated cloth: two passes of 7 cm lay back a 30 cm fold). When no stop reaches far
+enough into the flap, `pull_fold_into_reach` drags the cloth, flap and all, towards a stop
+first.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
-from .polygon import contains, distance_to_boundary
+from .follow import FollowModel
+from .polygon import contains, distance_to_boundary, sample_inside
+from .stops import StandingStop
 
 
 @dataclass(frozen=True)
 class FoldPlan:
     """feature: the hidden feature the fold covers; corner_xy: (2,) m, where the corner lies
     unfolded; fold_point_xy, fold_direction_xy: the fold line (a point on it and a unit
-    direction); tip_xy: (2,) m, the folded corner as it lies now; grasp_xy: (2,) m, where to
-    grasp the flap; place_xy: (2,) m, where to lay the grasped point (its mirror image);
-    lift: m, how high to carry it; flap_area: m^2 of the folded triangle as predicted;
-    missing_area: m^2 the perceived region lacks."""
+    direction); tip_xy: (2,) m, the folded corner as it lies now; flap_xy: (3, 2) m, the
+    flap (the tip and the fold line's ends on the corner's edges); grasp_xy: (2,) m, a
+    grasp a little inside the tip; place_xy: (2,) m, where to lay that point (its mirror
+    image); lift: m, how high to carry it; flap_area: m^2 of the flap; missing_area: m^2 the
+    perceived region lacks."""
 
     feature: int
     corner_xy: np.ndarray
     fold_point_xy: np.ndarray
     fold_direction_xy: np.ndarray
     tip_xy: np.ndarray
+    flap_xy: np.ndarray
     grasp_xy: np.ndarray
     place_xy: np.ndarray
     lift: float
     flap_area: float
     missing_area: float
+
+    def laid_back(self, points_xy: np.ndarray) -> np.ndarray:
+        """Where points of the flap (..., 2) belong once it is laid back (their mirrors)."""
+        return mirror(points_xy, self.fold_point_xy, self.fold_direction_xy)
+
+    def line_distance(self, points_xy: np.ndarray) -> np.ndarray:
+        """m, distance of points (..., 2) from the fold line."""
+        rel = np.asarray(points_xy, dtype=float) - self.fold_point_xy
+        normal = np.array([-self.fold_direction_xy[1], self.fold_direction_xy[0]])
+        return np.abs(rel @ normal)
+
+
+def lift_for(distance: float) -> float:
+    """m to carry a grasped point `distance` m over the fold line (a third of the way:
+    the flap turns over instead of being dragged), at least 5 cm."""
+    return max(0.05, distance / 3.0)
+
+
+def flap_grasp(
+    plan: FoldPlan,
+    stops: list[StandingStop],
+    *,
+    reach_margin: float = 0.05,
+    spacing: float = 0.02,
+    edge_inset: float = 0.02,
+) -> tuple[StandingStop, np.ndarray, np.ndarray] | None:
+    """(stop, grasp_xy, place_xy): the point of the flap furthest from the fold line that
+    one stop reaches, with its mirror image, `reach_margin` inside the reach; None when no
+    stop reaches any. Points within `edge_inset` of the flap's outline are left out (the
+    fingers must close on the flap, not beside it)."""
+    points = sample_inside(plan.flap_xy, spacing)
+    if len(points):
+        points = points[distance_to_boundary(plan.flap_xy, points) >= edge_inset]
+    if not len(points):
+        return None
+    places = plan.laid_back(points)
+    height = plan.line_distance(points)
+    best: tuple[float, StandingStop, int] | None = None
+    for stop in stops:
+        ok = stop.reaches(points, reach_margin) & stop.reaches(places, reach_margin)
+        if not ok.any():
+            continue
+        index = int(np.argmax(np.where(ok, height, -np.inf)))
+        if best is None or height[index] > best[0]:
+            best = (float(height[index]), stop, index)
+    if best is None:
+        return None
+    return best[1], points[best[2]].copy(), places[best[2]].copy()
 
 
 def rigid_fit(
@@ -111,16 +172,19 @@ def find_fold(
         corner = rotation @ corner_rest + translation
         if contains(outline_xy, corner[None])[0]:
             continue  # the corner is where it should be: not folded over
-        plan = _fold_at(int(feature_ids[index]), corner, outline_xy, line_band, grasp_inset,
-                        missing)  # fmt: skip
+        # the corner's two edges, as unit vectors into the cloth, in the world
+        edges = [rotation @ np.array([-np.sign(corner_rest[0]), 0.0]),
+                 rotation @ np.array([0.0, -np.sign(corner_rest[1])])]  # fmt: skip
+        plan = _fold_at(int(feature_ids[index]), corner, edges, outline_xy, line_band,
+                        grasp_inset, missing)  # fmt: skip
         if plan is not None and (best is None or plan.flap_area > best.flap_area):
             best = plan
     return best
 
 
 def _fold_at(
-    feature: int, corner: np.ndarray, outline: np.ndarray, band: float, inset: float,
-    missing: float,
+    feature: int, corner: np.ndarray, edges: list[np.ndarray], outline: np.ndarray,
+    band: float, inset: float, missing: float,
 ) -> FoldPlan | None:  # fmt: skip
     """The fold line: the outline within `band` of its nearest point to the corner."""
     nearest = float(distance_to_boundary(outline, corner[None])[0])
@@ -139,11 +203,27 @@ def _fold_at(
     towards_line = (foot - tip) / max(height, 1e-9)
     grasp = tip + min(inset, 0.5 * height) * towards_line
     place = mirror(grasp, centre, direction)
-    # a corner folded at 45 degrees: the flap is a right isosceles triangle of height h
-    flap_area = height * height
-    return FoldPlan(feature, corner, centre, direction, tip, grasp, place,
-                    lift=max(0.05, 0.3 * float(np.linalg.norm(place - grasp))),
+    ends = [_crossing(centre, direction, corner, edge) for edge in edges]
+    if any(end is None for end in ends):
+        return None
+    flap = np.array([tip, *ends])
+    (ax, ay), (bx, by) = flap[1] - flap[0], flap[2] - flap[0]
+    flap_area = 0.5 * abs(float(ax * by - ay * bx))
+    return FoldPlan(feature, corner, centre, direction, tip, flap, grasp, place,
+                    lift=lift_for(float(np.linalg.norm(place - grasp))),
                     flap_area=flap_area, missing_area=missing)  # fmt: skip
+
+
+def _crossing(
+    point: np.ndarray, direction: np.ndarray, corner: np.ndarray, edge: np.ndarray
+) -> np.ndarray | None:
+    """Where the line (point, direction) crosses the cloth edge from `corner` along `edge`
+    (a unit vector into the cloth); None if parallel."""
+    matrix = np.column_stack([direction, -edge])
+    if abs(np.linalg.det(matrix)) < 1e-9:
+        return None
+    _, s = np.linalg.solve(matrix, corner - point)
+    return corner + s * edge
 
 
 def _densify(polygon: np.ndarray, step: float) -> np.ndarray:
@@ -153,3 +233,63 @@ def _densify(polygon: np.ndarray, step: float) -> np.ndarray:
         n = max(1, int(np.ceil(np.linalg.norm(b - a) / step)))
         points.append(a + (b - a) * (np.arange(n)[:, None] / n))
     return np.vstack(points)
+
+
+def pull_fold_into_reach(
+    plan: FoldPlan,
+    stops: list[StandingStop],
+    outline_xy: np.ndarray,
+    inside_table: Callable[[np.ndarray], np.ndarray],
+    *,
+    model: FollowModel | None = None,
+    reach_margin: float = 0.05,
+    spacing: float = 0.03,
+    want: float = 0.12,
+) -> tuple[StandingStop, np.ndarray, np.ndarray] | None:
+    """(stop, grasp_xy, drag_xy): a drag of the cloth (not the flap) that brings the flap
+    towards a stop's arm base, so that a point `want` m from the fold line (or the tip)
+    comes within reach; None when no drag is predicted to. The grasp lies between the flap
+    and the stop's arm base (the flap, behind the pull, follows in tension); the drag ends
+    in reach and keeps the perceived outline on the table top (`inside_table(points)` ->
+    bool per point) as the follow model predicts it."""
+    model = model or FollowModel()
+    samples = sample_inside(outline_xy, spacing)
+    if len(samples):
+        on_flap = contains(plan.flap_xy, samples)
+        samples = samples[~on_flap & (distance_to_boundary(outline_xy, samples) >= 0.02)]
+    if not len(samples):
+        return None
+    tip_height = float(plan.line_distance(plan.tip_xy[None])[0])
+    normal = (plan.tip_xy - plan.laid_back(plan.tip_xy)) / max(2.0 * tip_height, 1e-9)
+    middle = plan.fold_point_xy
+    goal_height = min(want, tip_height - 0.02)
+    goal = middle + goal_height * normal  # the flap point that must come into reach
+    if any(stop.reaches(goal[None], reach_margin)[0] for stop in stops):
+        return None  # some stop reaches it already: no pull needed
+    best: tuple[float, StandingStop, np.ndarray, np.ndarray] | None = None
+    for stop in stops:
+        to_base = stop.arm_base_xy - goal
+        distance = float(np.linalg.norm(to_base))
+        needed = distance - (stop.reach_xy - reach_margin)
+        if needed > 0.35:
+            continue  # too far to pull from here
+        direction = to_base / distance
+        grasps = samples[stop.reaches(samples, reach_margin)]
+        if not len(grasps):
+            continue
+        # between the flap and the arm base: ahead of the goal along the pull
+        ahead = (grasps - goal) @ direction
+        grasps = grasps[(ahead > 0.05) & (ahead < 0.45)]
+        for grasp in grasps:
+            w = float(model.weights(goal[None], grasp, direction)[0])
+            length = needed / max(w, 1e-3)
+            end = grasp + length * direction
+            if w < 0.4 or not stop.reaches(end[None], reach_margin)[0]:
+                continue
+            moved = outline_xy + model.displacements(outline_xy, grasp, length * direction)
+            if not inside_table(moved).all():
+                continue
+            score = -length  # the shortest pull
+            if best is None or score > best[0]:
+                best = (score, stop, grasp.copy(), length * direction)
+    return None if best is None else (best[1], best[2], best[3])

@@ -7,7 +7,17 @@ import math
 import numpy as np
 import pytest
 
-from clothbt.control.spreading.folds import find_fold, mirror, rigid_fit
+from clothbt.control import TableTop
+from clothbt.control.mpc import BaseKeepOut
+from clothbt.control.spreading.folds import (
+    find_fold,
+    flap_grasp,
+    mirror,
+    pull_fold_into_reach,
+    rigid_fit,
+)
+from clothbt.control.spreading.polygon import contains
+from clothbt.control.spreading.stops import stops_around_table
 
 SIZE = (2.2, 0.75)
 UV = np.array([[0.96, 0.9], [0.04, 0.9], [0.04, 0.1], [0.96, 0.08]])
@@ -68,3 +78,52 @@ def test_nothing_is_folded_when_every_feature_is_seen_or_the_region_is_whole():
     hidden = np.array([True, True, True, False])
     whole = folded_outline(0.0)[[0, 1, 3, 4]]
     assert find_fold(IDS, hidden, REST, REST, SIZE, whole, SIZE[0] * SIZE[1]) is None
+
+
+def test_the_flap_is_grasped_as_far_from_the_fold_line_as_a_stop_reaches():
+    leg = 0.3
+    outline = folded_outline(leg)
+    visible = np.array([True, True, True, False])
+    area = SIZE[0] * SIZE[1] - 0.5 * leg * leg
+    plan = find_fold(IDS, visible, REST, REST, SIZE, outline, area)
+    hx, hy = SIZE[0] / 2, SIZE[1] / 2
+    expected = [[hx - leg, -hy + leg], [hx - leg, -hy], [hx, -hy + leg]]
+    np.testing.assert_allclose(plan.flap_xy, expected, atol=0.01)
+    table = TableTop(centre_xy=(0.0, 0.0), yaw=0.0, size_xy=(2.6, 1.15), top_height=0.28)
+    keep_out = BaseKeepOut(table, safe_distance=0.1, footprint_radius=0.25)
+    arm_base = np.array([0.12, 0.0, 0.45])
+    for reach, tip_reached in ((0.9, True), (0.62, False)):
+        stops = stops_around_table(keep_out, arm_base, reach=reach)
+        stop, grasp, place = flap_grasp(plan, stops)
+        assert stop.reaches(np.array([grasp, place]), 0.05).all()
+        np.testing.assert_allclose(place, plan.laid_back(grasp))
+        height = float(plan.line_distance(grasp[None])[0])
+        tip_height = float(plan.line_distance(plan.tip_xy[None])[0])
+        # a long arm grasps near the tip; a short one as far out as it reaches
+        assert (height > tip_height - 0.05) == tip_reached
+        assert height > 0.03
+    far = stops_around_table(keep_out, arm_base, reach=0.3)
+    assert flap_grasp(plan, far) is None
+
+
+def test_a_fold_beyond_reach_is_pulled_towards_a_stop_first():
+    leg = 0.3
+    outline = folded_outline(leg)
+    visible = np.array([True, True, True, False])
+    plan = find_fold(IDS, visible, REST, REST, SIZE, outline, SIZE[0] * SIZE[1] - 0.045)
+    table = TableTop(centre_xy=(0.0, 0.0), yaw=0.0, size_xy=(2.6, 1.15), top_height=0.28)
+    keep_out = BaseKeepOut(table, safe_distance=0.1, footprint_radius=0.25)
+    stops = stops_around_table(keep_out, np.array([0.12, 0.0, 0.45]), reach=0.62)
+
+    def on_table(points):
+        return table.contains_xy(points, grow=-0.02)
+
+    stop, grasp, drag = pull_fold_into_reach(plan, stops, outline, on_table)
+    assert stop.reaches(np.array([grasp, grasp + drag]), 0.05).all()
+    assert not contains(plan.flap_xy, grasp[None])[0]  # the cloth under, not the flap
+    # towards the arm base: the flap comes nearer (and is predicted to stay on the table)
+    assert drag @ (stop.arm_base_xy - plan.tip_xy) > 0.0
+    assert 0.02 < np.linalg.norm(drag) < 0.5
+    # a robot that reaches the flap already needs no pull
+    long_arm = stops_around_table(keep_out, np.array([0.12, 0.0, 0.45]), reach=1.2)
+    assert pull_fold_into_reach(plan, long_arm, outline, on_table) is None
