@@ -10,6 +10,7 @@ from pathlib import Path
 import typer
 
 from .bt import BehaviorTreeError, BehaviorTreeFactory, ManualClock, WallClock
+from .sweep._command import sweep as sweep_command
 
 app = typer.Typer(
     add_completion=False,
@@ -294,6 +295,9 @@ def schema(kind: SchemaKind = typer.Argument(..., help="robot or scene")) -> Non
 
     data = robot_json_schema() if kind is SchemaKind.robot else scene_json_schema()
     typer.echo(json.dumps(data, indent=2))
+
+
+app.command("sweep")(sweep_command)
 
 
 def main() -> None:

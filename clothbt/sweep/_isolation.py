@@ -1,0 +1,69 @@
+"""What a worker process does around one run: its output into the run's log (a crash
+leaves its trace there: faulthandler writes the Python stack on SIGSEGV/SIGABRT), and a
+wall-clock limit that stops the run with an error instead of letting it hang the sweep."""
+
+from __future__ import annotations
+
+import contextlib
+import faulthandler
+import os
+import signal
+import sys
+import threading
+from collections.abc import Iterator
+from pathlib import Path
+from types import FrameType
+
+
+@contextlib.contextmanager
+def captured_output(log_path: Path) -> Iterator[None]:
+    """Point this process's stdout and stderr (the file descriptors: C libraries' output
+    too) at `log_path` (appended), and restore them after."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    saved = os.dup(1), os.dup(2)
+    with open(log_path, "ab", buffering=0) as log:
+        os.dup2(log.fileno(), 1)
+        os.dup2(log.fileno(), 2)
+        faulthandler.enable(file=log, all_threads=True)
+        try:
+            yield
+        finally:
+            sys.stdout.flush()
+            sys.stderr.flush()
+            faulthandler.disable()
+            os.dup2(saved[0], 1)
+            os.dup2(saved[1], 2)
+            os.close(saved[0])
+            os.close(saved[1])
+
+
+class RunTimedOut(Exception):
+    """Raised in the run when it has taken longer than the sweep's --timeout."""
+
+
+class Deadline:
+    """SIGALRM after `seconds` raises RunTimedOut in the main thread (where the run ticks);
+    `expired` tells afterwards. Without a main thread or a limit, it does nothing (the
+    driver's own deadline then stops the task)."""
+
+    def __init__(self, seconds: float | None):
+        self.seconds = seconds
+        self.expired = False
+        self._armed = False
+
+    def __enter__(self) -> Deadline:
+        if self.seconds and threading.current_thread() is threading.main_thread():
+            self._previous = signal.signal(signal.SIGALRM, self._fire)
+            signal.setitimer(signal.ITIMER_REAL, self.seconds)
+            self._armed = True
+        return self
+
+    def _fire(self, signum: int, frame: FrameType | None) -> None:
+        self.expired = True
+        raise RunTimedOut(f"the run took longer than --timeout {self.seconds:g} s (wall time)")
+
+    def __exit__(self, *exc: object) -> None:
+        if self._armed:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+            signal.signal(signal.SIGALRM, self._previous)
