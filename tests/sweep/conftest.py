@@ -42,8 +42,9 @@ def small_scene(seed: int, *, displaced: bool = False, description: str = "") ->
     scene["table"]["size"] = [1.2, round(float(rng.uniform(0.55, 0.7)), 3)]
     if displaced:
         move = [round(float(rng.uniform(0.06, 0.1)), 3), round(float(rng.uniform(0.08, 0.12)), 3)]
-        scene["cloth"]["initial"] = [{"grasp": [0.0, 0.5], "radius": 0.15, "move": move,
-                                      "duration": 1.0}]  # fmt: skip
+        scene["cloth"]["initial"] = [
+            {"grasp": [0.0, 0.5], "radius": 0.15, "move": move, "duration": 1.0}
+        ]
     scene["description"] = description or f"sweep test scene, seed {seed}"
     scene["max_time"] = 4.0
     return scene

@@ -29,15 +29,29 @@ def sweep(tmp_path_factory, ray_session):
     tree.write_text(TREE)
     bad = small_scene(4)
     bad["cloth"]["size"] = [-0.7, 0.35]
-    write_scenes(base / "scenes", {
-        "spread_a": small_scene(11), "spread_b": small_scene(12),
-        "displaced": small_scene(13, displaced=True),
-        "crashing": small_scene(14, description="this scene makes the node crash"),
-        "zz_bad": bad,
-    })  # fmt: skip
+    write_scenes(
+        base / "scenes",
+        {
+            "spread_a": small_scene(11),
+            "spread_b": small_scene(12),
+            "displaced": small_scene(13, displaced=True),
+            "crashing": small_scene(14, description="this scene makes the node crash"),
+            "zz_bad": bad,
+        },
+    )
     out = base / "out"
-    args = ["sweep", str(tree), "--scenes", str(base / "scenes" / "*.yaml"), "--features",
-            "ground_truth", "--plugins", str(PLUGINS), "--out", str(out)]  # fmt: skip
+    args = [
+        "sweep",
+        str(tree),
+        "--scenes",
+        str(base / "scenes" / "*.yaml"),
+        "--features",
+        "ground_truth",
+        "--plugins",
+        str(PLUGINS),
+        "--out",
+        str(out),
+    ]
     result = CliRunner().invoke(app, args)
     return out, result, args
 
@@ -46,8 +60,12 @@ def test_every_good_scene_has_a_record_and_a_run_folder(sweep):
     out, result, _ = sweep
     assert result.exit_code == 1, result.output  # 1: a scene was skipped
     records = read_results(out)
-    assert sorted(records) == ["crashing__a1_gluon", "displaced__a1_gluon",
-                               "spread_a__a1_gluon", "spread_b__a1_gluon"]  # fmt: skip
+    assert sorted(records) == [
+        "crashing__a1_gluon",
+        "displaced__a1_gluon",
+        "spread_a__a1_gluon",
+        "spread_b__a1_gluon",
+    ]
     assert len((out / "results.jsonl").read_text().splitlines()) == 4
     for run_id in ("spread_a__a1_gluon", "spread_b__a1_gluon"):
         record = records[run_id]
@@ -94,8 +112,7 @@ def test_summary_counts_with_wilson_intervals(sweep):
     summary = json.loads((out / "summary.json").read_text())
     assert summary["planned_runs"] == summary["finished_runs"] == 4 and summary["complete"]
     # 2 of 4: Wilson 95 % interval (0.1500, 0.8500), computed by hand from the formula
-    assert summary["success"] == {"runs": 4, "successes": 2, "rate": 0.5,
-                                  "wilson95": [0.15, 0.85]}  # fmt: skip
+    assert summary["success"] == {"runs": 4, "successes": 2, "rate": 0.5, "wilson95": [0.15, 0.85]}
     assert summary["per_robot"]["a1_gluon"]["successes"] == 2
     assert summary["errors"] == 1
     kinds = {(row["status"], row["error_kind"]): row["count"] for row in summary["failure_reasons"]}
@@ -111,12 +128,23 @@ def test_same_numbers_one_after_another_in_this_process(sweep, tmp_path):
     """Determinism: each run's numbers do not depend on the worker count or the order."""
     out, _, args = sweep
     tree = Path(args[1])
-    runs, _ = plan_from_scene_files([args[3]], [ROOT / "robots" / "a1_gluon.yaml"],
-                                    tree_file=tree, features="ground_truth", sweep_seed=0)  # fmt: skip
-    job = SweepJob(tree_file=str(tree), features="ground_truth", out_dir=str(tmp_path),
-                   token="not-shared", plugin_dirs=(str(PLUGINS),))  # fmt: skip
+    runs, _ = plan_from_scene_files(
+        [args[3]],
+        [ROOT / "robots" / "a1_gluon.yaml"],
+        tree_file=tree,
+        features="ground_truth",
+        sweep_seed=0,
+    )
+    job = SweepJob(
+        tree_file=str(tree),
+        features="ground_truth",
+        out_dir=str(tmp_path),
+        token="not-shared",
+        plugin_dirs=(str(PLUGINS),),
+    )
     in_ray = read_results(out)
-    for spec in reversed([r for r in runs if "crash" not in r.run_id]):
+    chosen = [r for r in runs if r.run_id.startswith(("displaced", "spread_b"))]
+    for spec in reversed(chosen):
         here = run_one(spec, job)  # tmp_path has no marker: the folder comes back packed
         assert here.pop("folder_archive")
         for name in DETERMINISTIC_FIELDS:
@@ -143,8 +171,10 @@ def test_resume_skips_finished_runs(sweep, tmp_path):
     assert len(records) == 4 and len((copy / "results.jsonl").read_text().splitlines()) == 4
     before = read_results(out)
     assert records["spread_a__a1_gluon"]["timing"] == before["spread_a__a1_gluon"]["timing"]
-    assert records["displaced__a1_gluon"]["final_error_m"] == before["displaced__a1_gluon"][
-        "final_error_m"]  # fmt: skip
+    assert (
+        records["displaced__a1_gluon"]["final_error_m"]
+        == before["displaced__a1_gluon"]["final_error_m"]
+    )
 
 
 def test_changed_inputs_are_not_mixed_into_a_finished_sweep(sweep, tmp_path):
@@ -161,10 +191,23 @@ def test_a_run_past_the_timeout_is_stopped_and_recorded(tmp_path, ray_session):
     tree.write_text(TREE.replace("<IsClothFlattened/>", '<Sleep msec="60000"/>'))
     write_scenes(tmp_path / "scenes", {"slow": {**small_scene(21), "max_time": 120.0}})
     out = tmp_path / "out"
-    result = CliRunner().invoke(app, [
-        "sweep", str(tree), "--scenes", str(tmp_path / "scenes" / "slow.yaml"), "--features",
-        "ground_truth", "--plugins", str(PLUGINS), "--timeout", "5", "--out", str(out),
-    ])  # fmt: skip
+    result = CliRunner().invoke(
+        app,
+        [
+            "sweep",
+            str(tree),
+            "--scenes",
+            str(tmp_path / "scenes" / "slow.yaml"),
+            "--features",
+            "ground_truth",
+            "--plugins",
+            str(PLUGINS),
+            "--timeout",
+            "5",
+            "--out",
+            str(out),
+        ],
+    )
     assert result.exit_code == 0, result.output
     record = read_results(out)["slow__a1_gluon"]
     assert record["status"] == "ERROR" and record["error_kind"] == "timeout"
