@@ -25,36 +25,42 @@ def sees_sweep_dir(out_dir: Path, token: str) -> bool:
         return False
 
 
-def run_folder_for(out_dir: Path, token: str, run_id: str) -> tuple[Path, bool]:
-    """(folder, shared): DIR/runs/<id> when this process sees DIR, else a local temp one."""
-    if sees_sweep_dir(out_dir, token):
-        return out_dir / "runs" / run_id, True
-    return Path(tempfile.gettempdir()) / f"clothbt-sweep-{token}" / run_id, False
+def run_paths(out_dir: Path, token: str, run_id: str) -> tuple[Path, Path, bool]:
+    """(run folder, log, shared): under DIR when this process sees DIR, else under a local
+    temp dir. The log stays outside the run folder while the run goes (the run pipeline
+    owns its folder) and moves into it as worker.log when the run is over."""
+    shared = sees_sweep_dir(out_dir, token)
+    base = out_dir if shared else Path(tempfile.gettempdir()) / f"clothbt-sweep-{token}"
+    return base / "runs" / run_id, base / "logs" / f"{run_id}.log", shared
 
 
-def start_attempt(folder: Path) -> int:
-    """Clear what an earlier attempt of this run left (its worker died; Ray retried), keep
-    its log, and return this attempt's number (1, 2, ...)."""
-    folder.mkdir(parents=True, exist_ok=True)
-    log = folder / LOG_NAME
-    previous = (
-        log.read_text(encoding="utf-8", errors="replace").count("=== attempt ")
-        if (log.is_file())
-        else 0
-    )
-    for entry in folder.iterdir():
-        if entry.name == LOG_NAME:
-            continue
-        if entry.is_dir():
-            shutil.rmtree(entry, ignore_errors=True)
-        else:
-            entry.unlink(missing_ok=True)
+def start_attempt(folder: Path, log: Path) -> int:
+    """Clear what an earlier attempt of this run left (its worker died and Ray retried, or
+    an interrupted sweep), keep its log, and return this attempt's number (1, 2, ...)."""
+    if folder.exists():
+        shutil.rmtree(folder)
+    log.parent.mkdir(parents=True, exist_ok=True)
+    text = log.read_text(encoding="utf-8", errors="replace") if log.is_file() else ""
+    previous = text.count("=== attempt ")
     attempt = previous + 1
     with log.open("a", encoding="utf-8") as stream:
         if previous:
-            stream.write("\n(the worker process of the previous attempt died; Ray retried)\n")
+            stream.write("\n(the previous attempt ended without a result; run again)\n")
         stream.write(f"=== attempt {attempt} ===\n")
     return attempt
+
+
+def attempts_in(log: Path) -> int:
+    if not log.is_file():
+        return 0
+    return log.read_text(encoding="utf-8", errors="replace").count("=== attempt ")
+
+
+def file_log(folder: Path, log: Path) -> None:
+    """Move the run's log into its folder as worker.log."""
+    if log.is_file():
+        folder.mkdir(parents=True, exist_ok=True)
+        shutil.move(log, folder / LOG_NAME)
 
 
 def pack_folder(folder: Path) -> bytes:

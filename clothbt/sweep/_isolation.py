@@ -38,32 +38,50 @@ def captured_output(log_path: Path) -> Iterator[None]:
             os.close(saved[1])
 
 
-class RunTimedOut(Exception):
-    """Raised in the run when it has taken longer than the sweep's --timeout."""
+class RunTimedOut(BaseException):
+    """Raised where the run is when it has taken longer than the sweep's --timeout (a
+    BaseException, like KeyboardInterrupt, so that a node's `except Exception` does not
+    swallow it)."""
 
 
 class Deadline:
-    """SIGALRM after `seconds` raises RunTimedOut in the main thread (where the run ticks);
-    `expired` tells afterwards. Without a main thread or a limit, it does nothing (the
-    driver's own deadline then stops the task)."""
+    """After `seconds` of wall time, and again every `REPEAT_S` until the run is over
+    (SIGALRM, in the main thread where the run ticks): while clothbt.runner ticks the tree it
+    owns SIGINT and turns it into an orderly stop (tree halted, summary.json written), so
+    then the deadline sends SIGINT; before (Python's own SIGINT handler) it raises
+    RunTimedOut. `expired` tells afterwards. Without a main thread or a limit it does
+    nothing (the driver's own deadline then stops the task).
+
+    Ray blocks SIGINT in its worker processes; it is unblocked for the run, so that the
+    deadline (and a Ctrl-C in the terminal) stops the run in order.
+    """
+
+    REPEAT_S = 2.0  # s: an exception that start-up code swallowed is raised again
 
     def __init__(self, seconds: float | None):
         self.seconds = seconds
         self.expired = False
         self._armed = False
+        self.message = f"the run took longer than --timeout {seconds or 0:g} s (wall time)"
 
     def __enter__(self) -> Deadline:
         if self.seconds and threading.current_thread() is threading.main_thread():
             self._previous = signal.signal(signal.SIGALRM, self._fire)
-            signal.setitimer(signal.ITIMER_REAL, self.seconds)
+            self._mask = signal.pthread_sigmask(signal.SIG_UNBLOCK, [signal.SIGINT])
+            signal.setitimer(signal.ITIMER_REAL, self.seconds, self.REPEAT_S)
             self._armed = True
         return self
 
     def _fire(self, signum: int, frame: FrameType | None) -> None:
         self.expired = True
-        raise RunTimedOut(f"the run took longer than --timeout {self.seconds:g} s (wall time)")
+        handler = signal.getsignal(signal.SIGINT)
+        if callable(handler) and handler is not signal.default_int_handler:
+            signal.raise_signal(signal.SIGINT)  # the runner's orderly stop
+            return
+        raise RunTimedOut(self.message)
 
     def __exit__(self, *exc: object) -> None:
         if self._armed:
             signal.setitimer(signal.ITIMER_REAL, 0)
             signal.signal(signal.SIGALRM, self._previous)
+            signal.pthread_sigmask(signal.SIG_SETMASK, self._mask)

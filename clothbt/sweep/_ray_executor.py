@@ -4,6 +4,7 @@ dies, stopped past the time limit, and a record for every run whatever happened 
 
 from __future__ import annotations
 
+import json
 import time
 from collections import deque
 from collections.abc import Callable, Iterable
@@ -11,7 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ._folders import LOG_NAME, log_tail, unpack_folder
+from ._folders import LOG_NAME, attempts_in, file_log, log_tail, unpack_folder
 from ._plan import RunSpec
 from ._ray_session import RaySession
 from ._record import error_record
@@ -110,12 +111,25 @@ def _failed(flight: _Flight, job: SweepJob, kind: str, reason: str) -> dict[str,
     spec = flight.spec
     record = error_record(spec, job.features, kind, reason)
     folder = Path(job.out_dir) / "runs" / spec.run_id
-    log = folder / LOG_NAME
-    if log.is_file():
+    log = Path(job.out_dir) / "logs" / f"{spec.run_id}.log"
+    record["attempts"] = attempts_in(log)
+    file_log(folder, log)
+    if (folder / LOG_NAME).is_file():
         record["log_tail"] = log_tail(folder)
-        record["attempts"] = log.read_text(encoding="utf-8", errors="replace").count("=== attempt ")
     else:
         record["log"] = None  # the run started on a node that cannot see DIR
-    write_error_summary(folder, record)
+    left = folder / "summary.json"  # a run's own watchdog may have written it before exiting
+    if left.is_file():
+        record["failure_reason"] += f"; the run's summary says: {_summary_error(left)}"
+    else:
+        write_error_summary(folder, record)
     record["timing"] = {"submitted": flight.submitted, "finished": time.time()}
     return record
+
+
+def _summary_error(path: Path) -> str:
+    try:
+        summary = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return "(unreadable)"
+    return f"{summary.get('status')}: {summary.get('error')}"

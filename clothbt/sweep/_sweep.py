@@ -52,21 +52,19 @@ class SweepOutcome:
         return 1 if self.bad_scenes else 0
 
 
-def check_tree(tree: Path, plugin_dirs: list[Path], tree_id: str | None) -> None:
+def check_tree(tree: Path, plugin_dirs: list[Path], tree_id: str | None, stream: TextIO) -> None:
     """Build the tree once here (no robot): a typo stops the sweep before Ray starts."""
-    from ..bt import BehaviorTreeError, BehaviorTreeFactory, ManualClock
-    from ..nodes import register_task_nodes
+    from ..bt import BehaviorTreeError, ManualClock
+    from ..runner import RunSetupError, task_factory
 
     if not tree.is_file():
         raise SweepSetupError(f"{tree}: file not found")
-    factory = BehaviorTreeFactory()
-    register_task_nodes(factory)
     try:
-        factory.load_entry_point_plugins()
-        for folder in plugin_dirs:
-            factory.load_plugin_directory(folder)
+        factory = task_factory(plugin_dirs, lambda message: stream.write(f"warning: {message}\n"))
         factory.register_behavior_tree_from_file(tree)
         factory.create_tree(tree_id, clock=ManualClock())
+    except RunSetupError as exc:
+        raise SweepSetupError(exc.message) from None
     except BehaviorTreeError as exc:
         line = getattr(exc, "line", None)
         where = f"{getattr(exc, 'file', None) or tree}" + (f":{line}" if line else "")
@@ -120,7 +118,7 @@ def run_sweep(
     stream = stream if stream is not None else sys.stdout
     options.out_dir.mkdir(parents=True, exist_ok=True)
     plugin_dirs = [p.resolve() for p in options.plugin_dirs]
-    check_tree(options.tree, plugin_dirs, options.tree_id)
+    check_tree(options.tree, plugin_dirs, options.tree_id, stream)
     runs, bad_scenes = plan(options)
     for bad in bad_scenes:
         stream.write(f"error: {bad.message}\n  (this scene is skipped; the others run)\n")

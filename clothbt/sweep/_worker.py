@@ -13,9 +13,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ._folders import pack_folder, run_folder_for, start_attempt
+from ..runner import RunRequest, RunSetupError, TickProgress, run
+from ._folders import file_log, pack_folder, run_paths, start_attempt
 from ._isolation import Deadline, captured_output
-from ._pipeline_shim import RunRequest, RunSetupError, run
 from ._plan import RunSpec
 from ._record import error_record, outcome_record
 
@@ -34,12 +34,18 @@ class SweepJob:
 
 
 class FirstTick:
-    """A silent progress sink that notes the wall time of the run's first tick."""
+    """A ProgressSink that shows nothing and notes the wall time of the run's first tick."""
 
     def __init__(self) -> None:
         self.time: float | None = None
 
-    def update(self, *args: Any, **kwargs: Any) -> None:
+    def stage(self, message: str) -> None:
+        pass
+
+    def warning(self, message: str) -> None:
+        print(f"warning: {message}", flush=True)  # into the run's worker.log
+
+    def update(self, state: TickProgress) -> None:
         if self.time is None:
             self.time = time.time()
 
@@ -52,26 +58,32 @@ def run_one(spec: RunSpec, job: SweepJob) -> dict[str, Any]:
     error in a node, a simulation failure or the time limit all end in a record."""
     started = time.time()
     out_dir = Path(job.out_dir)
-    folder, shared = run_folder_for(out_dir, job.token, spec.run_id)
-    attempt = start_attempt(folder)
+    folder, log, shared = run_paths(out_dir, job.token, spec.run_id)
+    attempt = start_attempt(folder, log)
     first_tick = FirstTick()
     deadline = Deadline(job.timeout_s)
-    with captured_output(folder / "worker.log"):
+    with captured_output(log):
         print(f"run {spec.run_id} on {socket.gethostname()} pid {os.getpid()}", flush=True)
         try:
             with deadline:
                 outcome = run(_request(spec, job, folder), progress=first_tick)
             record = outcome_record(spec, job.features, outcome.summary)
-            if deadline.expired:
-                record.update(error_kind="timeout", status="ERROR", success=False)
         except RunSetupError as exc:
-            record = error_record(spec, job.features, "setup", str(exc))
-        except Exception as exc:  # outside the tick loop: world building, the time limit
+            record = error_record(spec, job.features, "setup", exc.message)
+        except BaseException as exc:  # the time limit outside the tick loop, or a bug here
+            if not deadline.expired and not isinstance(exc, Exception):
+                raise  # Ctrl-C or SystemExit before the run took over the signals
             traceback.print_exc()
             kind = "timeout" if deadline.expired else "error"
             record = error_record(spec, job.features, kind, f"{type(exc).__name__}: {exc}")
+        if deadline.expired:
+            record.update(
+                status="ERROR", success=False, error_kind="timeout", failure_reason=deadline.message
+            )
+            mark_timeout(folder, deadline.message)
         if record["error_kind"] is not None and not (folder / "summary.json").is_file():
             write_error_summary(folder, record)
+    file_log(folder, log)
     record["attempts"] = attempt
     record["timing"] = {
         "started": started,
@@ -116,6 +128,16 @@ def _request(spec: RunSpec, job: SweepJob, folder: Path) -> RunRequest:
         out_dir=folder,
         plugin_dirs=tuple(Path(p) for p in job.plugin_dirs),
     )
+
+
+def mark_timeout(folder: Path, message: str) -> None:
+    """The run stopped on the sweep's time limit: say so in its summary.json."""
+    path = folder / "summary.json"
+    if not path.is_file():
+        return
+    summary = json.loads(path.read_text(encoding="utf-8"))
+    summary.update(error=message, error_kind="timeout", success=False)
+    path.write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
 
 
 def write_error_summary(folder: Path, record: dict[str, Any]) -> None:

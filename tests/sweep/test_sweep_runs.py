@@ -89,11 +89,12 @@ def test_a_process_killed_by_a_plugin_node_is_an_error_with_its_log(sweep):
     assert record["status"] == "ERROR" and record["error_kind"] == "crash"
     assert "worker process died" in record["failure_reason"]
     assert record["attempts"] == 2  # Ray ran it again once
-    log = (out / record["log"]).read_text()
+    log = (out / record["log"]).read_text()  # runs/<id>/worker.log
     assert log.count("CrashIfScene: killing this process") == 2
     assert "CrashIfScene: killing this process" in record["log_tail"]
     summary = json.loads((out / "runs" / "crashing__a1_gluon" / "summary.json").read_text())
-    assert summary["status"] == "ERROR" and summary["error_kind"] == "crash"
+    assert summary["status"] == "INTERRUPTED"  # stopped in order: tree halted, files written
+    assert summary["error_kind"] == "timeout" and "--timeout 5 s" in summary["error"] and summary["error_kind"] == "crash"
     assert "ERROR" in result.output and "crashing__a1_gluon" in result.output
 
 
@@ -213,4 +214,5 @@ def test_a_run_past_the_timeout_is_stopped_and_recorded(tmp_path, ray_session):
     assert record["status"] == "ERROR" and record["error_kind"] == "timeout"
     assert "--timeout 5 s" in record["failure_reason"]
     summary = json.loads((out / "runs" / "slow__a1_gluon" / "summary.json").read_text())
-    assert summary["status"] == "ERROR"
+    assert summary["status"] == "INTERRUPTED"  # stopped in order: tree halted, files written
+    assert summary["error_kind"] == "timeout" and "--timeout 5 s" in summary["error"]
