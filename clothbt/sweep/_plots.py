@@ -89,7 +89,8 @@ def plot_sweep(out_dir: Path, records: Sequence[dict[str, Any]]) -> list[Path]:
                 )
         axis.set_xlabel(label)
         axis.set_ylabel("runs")
-        axis.legend(fontsize=8)
+        if axis.get_legend_handles_labels()[0]:
+            axis.legend(fontsize=8)
     figure.tight_layout()
     path = out_dir / "time_histogram.png"
     figure.savefig(path, dpi=100)

@@ -93,8 +93,7 @@ def test_a_process_killed_by_a_plugin_node_is_an_error_with_its_log(sweep):
     assert log.count("CrashIfScene: killing this process") == 2
     assert "CrashIfScene: killing this process" in record["log_tail"]
     summary = json.loads((out / "runs" / "crashing__a1_gluon" / "summary.json").read_text())
-    assert summary["status"] == "INTERRUPTED"  # stopped in order: tree halted, files written
-    assert summary["error_kind"] == "timeout" and "--timeout 5 s" in summary["error"] and summary["error_kind"] == "crash"
+    assert summary["status"] == "ERROR" and summary["error_kind"] == "crash"
     assert "ERROR" in result.output and "crashing__a1_gluon" in result.output
 
 
