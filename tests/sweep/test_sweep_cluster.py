@@ -30,7 +30,12 @@ def _free_port() -> int:
 
 
 def _start(args: list[str], log: Path) -> subprocess.Popen:
-    env = {**os.environ, "RAY_USAGE_STATS_ENABLED": "0"}
+    # a loaded machine can take more than Ray's default 30 s to start a ray:// client server
+    env = {
+        **os.environ,
+        "RAY_USAGE_STATS_ENABLED": "0",
+        "RAY_CLIENT_SERVER_CHECK_CHANNEL_TIMEOUT_S": "180",
+    }
     return subprocess.Popen(
         [RAY, "start", "--block", "--num-cpus", "1", *args],
         env=env,
