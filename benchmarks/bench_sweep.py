@@ -115,10 +115,12 @@ def main() -> None:
         sequential[k][f] == ray_records[k][f] for k in sequential for f in DETERMINISTIC_FIELDS
     )
     statuses = sorted(r["status"] for r in ray_records.values())
-    dispatch, setup_ray, setup_seq, overhead = [], [], [], []
+    dispatch, setup_ray, setup_seq, overhead, cpu_ray, cpu_seq = [], [], [], [], [], []
     for run_id, record in ray_records.items():
         timing, alone = record["timing"], sequential[run_id]["timing"]
         dispatch.append(timing["started"] - timing["submitted"])
+        cpu_ray.append(timing["cpu_s"])
+        cpu_seq.append(alone["cpu_s"])
         setup_ray.append(timing["first_tick"] - timing["started"])
         setup_seq.append(alone["first_tick"] - alone["started"])
         overhead.append(
@@ -153,6 +155,7 @@ def main() -> None:
         f"  set-up to first tick, Ray / alone   {median(setup_ray):.2f} / {median(setup_seq):.2f}"
     )
     print(f"  Ray overhead to first tick          {median(overhead):.3f}; {max(overhead):.3f}")
+    print(f"  CPU time of the run, Ray / alone    {median(cpu_ray):.2f} / {median(cpu_seq):.2f}")
 
 
 if __name__ == "__main__":

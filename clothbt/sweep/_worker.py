@@ -56,7 +56,7 @@ class FirstTick:
 def run_one(spec: RunSpec, job: SweepJob) -> dict[str, Any]:
     """Run `spec`; return its record. Never raises for a run's own failure: a bad file, an
     error in a node, a simulation failure or the time limit all end in a record."""
-    started = time.time()
+    started, cpu_started = time.time(), time.process_time()
     out_dir = Path(job.out_dir)
     folder, log, shared = run_paths(out_dir, job.token, spec.run_id)
     attempt = start_attempt(folder, log)
@@ -89,6 +89,7 @@ def run_one(spec: RunSpec, job: SweepJob) -> dict[str, Any]:
         "started": started,
         "first_tick": first_tick.time,
         "finished": time.time(),
+        "cpu_s": round(time.process_time() - cpu_started, 3),  # this process's CPU time
         "host": socket.gethostname(),
         "pid": os.getpid(),
         "node": _ray_node_id(),
