@@ -15,7 +15,9 @@ from ._protocols import (
     Gripper,
     MobileBase,
     SteppedClock,
+    TableHeightSensor,
 )
+from ._table_height import KnownTableHeight
 
 __all__ = [
     "AdapterError",
@@ -24,6 +26,8 @@ __all__ = [
     "FeatureFrame",
     "FeatureSensor",
     "Gripper",
+    "KnownTableHeight",
     "MobileBase",
     "SteppedClock",
+    "TableHeightSensor",
 ]

@@ -115,6 +115,14 @@ class FeatureSensor(Protocol):
 
 
 @runtime_checkable
+class TableHeightSensor(Protocol):
+    def table_height(self) -> float:
+        """m, the height of the table top in the world frame as the robot perceives it now
+        (each call a new measurement; not blocking)."""
+        ...
+
+
+@runtime_checkable
 class Clock(Protocol):
     """Same contract as `clothbt.bt`'s clock, so one object serves the tree and nodes."""
 

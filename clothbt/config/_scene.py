@@ -110,7 +110,8 @@ class CameraConfig(StrictModel):
 
 
 class SimulationConfig(StrictModel):
-    """Physics stepping and the health limits beyond which a run stops with an error."""
+    """Physics stepping, the health limits beyond which a run stops with an error, and the
+    simulated robot's sensing errors."""
 
     timestep: PositiveFloat = Field(default=1.0 / 240.0, description="s")
     max_vertex_speed: PositiveFloat = Field(default=10.0, description="m/s")
@@ -119,6 +120,11 @@ class SimulationConfig(StrictModel):
     )
     health_check_interval: int = Field(
         default=4, ge=1, description="physics steps between two cloth health checks"
+    )
+    table_height_noise: NonNegativeFloat = Field(
+        default=0.008,
+        description="m, std of the table-top height the simulated robot perceives (a depth "
+        "sensor's error): a grasp may close above the cloth and miss",
     )
 
 

@@ -9,7 +9,12 @@ from __future__ import annotations
 
 from ._errors import ControlError, RobotDescriptionError, UnreachableGoalError
 from ._qp import SolveStatus
-from .deformation import BroydenJacobian, DeformationController, TableBarrierDeformationController
+from .deformation import (
+    BroydenJacobian,
+    DeformationController,
+    StagnationDetector,
+    TableBarrierDeformationController,
+)
 from .ik import DifferentialIk, DifferentialIkSettings, IkResult
 from .kinematics import (
     MobileManipulatorDescription,
@@ -17,6 +22,7 @@ from .kinematics import (
     description_from_robot_config,
 )
 from .mpc import BaseKeepOut, BaseMpc, BaseMpcSettings, MpcResult, Workspace
+from .reach import tabletop_reach
 from .standing_pose import standing_pose_for_grasp
 from .table import TableTop
 
@@ -35,10 +41,12 @@ __all__ = [
     "MpcResult",
     "RobotDescriptionError",
     "SolveStatus",
+    "StagnationDetector",
     "TableBarrierDeformationController",
     "TableTop",
     "UnreachableGoalError",
     "Workspace",
     "description_from_robot_config",
     "standing_pose_for_grasp",
+    "tabletop_reach",
 ]

@@ -1,12 +1,15 @@
 """The cloth-spreading task's nodes: thin glue between ports, control and adapters.
 
 factory = BehaviorTreeFactory(); register_task_nodes(factory)
+
+They act on `clothbt.task.TaskContext`; the task-level decisions they share live in
+`clothbt.task`, the controllers in `clothbt.control`.
 """
 
 from __future__ import annotations
 
-from ._context import TaskContext, TaskLog
-from ._task_node import NoRobotError, TaskNode
+from clothbt.bt import BehaviorTreeFactory, TreeNode
+
 from .deformation_control import DeformationControl
 from .initialize_whole_robot_system import InitializeWholeRobotSystem
 from .is_cloth_flattened import IsClothFlattened
@@ -16,14 +19,14 @@ from .select_grasp_feature import SelectGraspFeature
 from .stop_robot import ReleaseCloth, StopRobot
 from .walk_to_feature_point import WalkToFeaturePoint
 
-TASK_NODES = [
+TASK_NODES: list[type[TreeNode]] = [
     InitializeWholeRobotSystem, WalkToFeaturePoint, MoveEndEffectorAndCheck,
     DeformationControl, IsClothFlattened, LocateFeature, SelectGraspFeature, ReleaseCloth,
     StopRobot,
 ]  # fmt: skip
 
 
-def register_task_nodes(factory) -> None:
+def register_task_nodes(factory: BehaviorTreeFactory) -> None:
     """Register the cloth-task nodes (origin "clothbt.nodes")."""
     for node_class in TASK_NODES:
         factory.register_node_type(node_class, origin="clothbt.nodes")
@@ -31,7 +34,6 @@ def register_task_nodes(factory) -> None:
 
 __all__ = [
     "TASK_NODES", "DeformationControl", "InitializeWholeRobotSystem", "IsClothFlattened",
-    "LocateFeature", "MoveEndEffectorAndCheck", "NoRobotError", "ReleaseCloth",
-    "SelectGraspFeature", "StopRobot",
-    "TaskContext", "TaskLog", "TaskNode", "WalkToFeaturePoint", "register_task_nodes",
+    "LocateFeature", "MoveEndEffectorAndCheck", "ReleaseCloth", "SelectGraspFeature",
+    "StopRobot", "WalkToFeaturePoint", "register_task_nodes",
 ]  # fmt: skip

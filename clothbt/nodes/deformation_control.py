@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
-from collections import deque
-
 import numpy as np
 
-from ..bt import InputPort, NodeStatus, OutputPort, StatefulActionNode
-from ._task_node import TaskNode
-from ._tcp_motion import TcpMotion
+from clothbt.bt import InputPort, NodeStatus, OutputPort, PortInfo, StatefulActionNode
+from clothbt.control import (
+    BroydenJacobian,
+    DeformationController,
+    StagnationDetector,
+    TableBarrierDeformationController,
+)
+from clothbt.control.deformation import diminishing_rigidity
+from clothbt.task import TaskNode, TcpMotion, nearest_visible_feature
 
 STACKED_TOLERANCE_HELP = (
     "m; converging (no more progress) below this stacked error is SUCCESS (the paper's "
@@ -25,8 +29,9 @@ class DeformationControl(TaskNode, StatefulActionNode):
 
     y stacks the xy of `features`. J is updated from the measured displacements once the
     gripper has moved `min_step` since the last update (smaller steps are noise). A feature
-    hidden from the camera (the arm passes over markers) is predicted from its last
-    sighting; a frame in which one cannot be known holds the gripper still.
+    hidden from the camera (the arm passes over markers) is predicted by the task's feature
+    memory: the held one moves with the gripper, another from its last sighting through J;
+    a frame in which one cannot be known holds the gripper still.
 
     SUCCESS when every controlled feature is within `tolerance` of its target, or when the
     error stops decreasing below `stacked_tolerance` (converged). FAILURE after `timeout` s,
@@ -36,7 +41,7 @@ class DeformationControl(TaskNode, StatefulActionNode):
     """
 
     @classmethod
-    def provided_ports(cls):
+    def provided_ports(cls) -> list[PortInfo]:
         return [
             InputPort("features", list[int], description="ids of the features to regulate"),
             InputPort(
@@ -80,26 +85,22 @@ class DeformationControl(TaskNode, StatefulActionNode):
         ]
 
     def on_start(self) -> NodeStatus:
-        from ..control.deformation import (
-            BroydenJacobian,
-            DeformationController,
-            TableBarrierDeformationController,
-        )
-
         task = self.task
         self._ids = [int(f) for f in self.get_input("features")]
         unknown = [f for f in self._ids if f not in task.targets]
         if not self._ids or unknown:
             raise ValueError(f"features {unknown or self._ids} are not features of the scene")
         self._y_star = np.concatenate([task.targets[f] for f in self._ids])
-        n_task = 2 * len(self._ids)
         self._motion = TcpMotion(task)
         tcp = self._motion.tcp_position()
+        now = self.clock.now()
         self._grasped = self._grasped_feature(tcp)
         self._jacobian = BroydenJacobian(
-            n_task, 2, alpha=self.get_input("alpha"), min_step=0.0, J0=self._initial_jacobian(tcp)
-        )
+            2 * len(self._ids), 2, alpha=self.get_input("alpha"),
+            min_step=self.get_input("min_step"), J0=self._initial_jacobian(tcp),
+        )  # fmt: skip
         gain, speed = self.get_input("gain"), self.get_input("max_speed")
+        self._controller: DeformationController | TableBarrierDeformationController
         if self.get_input("cbf"):
             self._controller = TableBarrierDeformationController(
                 self._jacobian, task.table, gain, speed
@@ -108,60 +109,44 @@ class DeformationControl(TaskNode, StatefulActionNode):
             self._controller = DeformationController(self._jacobian, gain, speed)
         self._tolerance = self.get_input("tolerance") or task.scene.tolerance
         self._stacked_tolerance = self.get_input("stacked_tolerance")
-        self._min_step = self.get_input("min_step")
         self._hold_z = max(tcp[2], task.table_height) + self.get_input("lift")
-        # feature id -> (xy, time, tcp xy) of its last sighting; seeded from sightings
-        # before this node started (the arm may hide a marker from the start)
-        self._last_seen: dict[int, tuple[np.ndarray, float, np.ndarray]] = {}
-        for fid in self._ids:
-            seen = task.features.last_seen(fid)
-            if seen is not None:
-                self._last_seen[fid] = (seen[0], seen[1], tcp[:2].copy())
+        # Features seen before now moved only from here on (the cloth was not held).
+        task.memory.start_pull(now, tcp[:2])
         self._hold_last = self.get_input("hold_last_s")
         self._blind_timeout = self.get_input("blind_timeout")
         self._blind_since: float | None = None
-        held = task.held
-        self._grasped_seen: tuple[np.ndarray, np.ndarray] | None = (
-            (held.feature_xy.copy(), held.tcp_xy.copy())
-            if held is not None and held.feature_id == self._grasped
-            else None
-        )
-        self._reference: tuple[np.ndarray, np.ndarray] | None = None  # (tcp xy, y)
-        now = self.clock.now()
+        self._last_error = float("nan")
         self._deadline = now + self.get_input("timeout")
-        self._window = self.get_input("stagnation_window")
-        self._history: deque[tuple[float, float]] = deque()
+        self._stagnation = StagnationDetector(
+            self.get_input("stagnation_window"), self.get_input("min_progress")
+        )
         task.log.event(now, f"deformation control of features {self._ids}")
         return NodeStatus.RUNNING
 
     def _measure(self, tcp: np.ndarray) -> np.ndarray | None:
         """Stacked xy of the controlled features, or None when one cannot be known.
 
-        The grasped feature, when the gripper hides it from the camera, moves with the
-        gripper (fixed-point contact): its position is its last measurement plus the
-        gripper's displacement since then. Another hidden feature is predicted from its
-        last sighting through J (its rows: how it follows the gripper) for `hold_last_s`;
-        after that, or if it was never seen, the frame is unusable.
+        A hidden feature comes from the task's memory: the grasped one, which the gripper
+        hides from the camera, moves with the gripper (fixed-point contact); another one is
+        predicted from its last sighting through J (its rows: how it follows the gripper)
+        for `hold_last_s`; after that, or if it was never seen, the frame is unusable.
         """
-        frame = self.task.features.features()
+        task = self.task
+        frame = task.observe()
         now = self.clock.now()
         rows = []
-        for fid in self._ids:
+        for row, fid in enumerate(self._ids):
             index = int(np.flatnonzero(frame.ids == fid)[0])
             if frame.visible[index]:
                 xy = frame.xyz[index, :2].copy()
-                self._last_seen[fid] = (xy, now, tcp[:2].copy())
-                if fid == self._grasped:
-                    self._grasped_seen = (xy.copy(), tcp[:2].copy())
-            elif fid == self._grasped and self._grasped_seen is not None:
-                seen_xy, seen_tcp = self._grasped_seen
-                xy = seen_xy + (tcp[:2] - seen_tcp)
-            elif fid in self._last_seen and now - self._last_seen[fid][1] <= self._hold_last:
-                seen_xy, _, seen_tcp = self._last_seen[fid]
-                block = self._jacobian.J[2 * len(rows) : 2 * len(rows) + 2]
-                xy = seen_xy + block @ (tcp[:2] - seen_tcp)
             else:
-                return None
+                predicted = task.memory.predicted_xy(
+                    fid, tcp[:2], now, follows=self._jacobian.J[2 * row : 2 * row + 2],
+                    max_age_s=self._hold_last,
+                )  # fmt: skip
+                if predicted is None:
+                    return None
+                xy = predicted
             rows.append(xy)
         return np.concatenate(rows)
 
@@ -176,7 +161,7 @@ class DeformationControl(TaskNode, StatefulActionNode):
         y = self._measure(tcp)
         if y is None:  # a marker is hidden: hold still, learn nothing from this frame
             self._motion.move_with(np.array([0.0, 0.0, 2.0 * (self._hold_z - tcp[2])]))
-            self._reference = None
+            self._jacobian.interrupt()
             if self._blind_since is None:
                 self._blind_since = now
             elif now - self._blind_since > self._blind_timeout:
@@ -188,17 +173,11 @@ class DeformationControl(TaskNode, StatefulActionNode):
         self._last_error = stacked
         if float(errors.max()) <= self._tolerance:
             return self._finish(NodeStatus.SUCCESS, f"features within {self._tolerance} m")
-        if self._stagnated(now, stacked):
+        if self._stagnation.update(now, stacked):
             if stacked <= self._stacked_tolerance:
                 return self._finish(NodeStatus.SUCCESS, "converged below the stacked tolerance")
             return self._finish(NodeStatus.FAILURE, "stagnated (local minimum)")
-        if self._reference is None:
-            self._reference = (tcp[:2].copy(), y.copy())
-        else:
-            dx = tcp[:2] - self._reference[0]
-            if float(np.linalg.norm(dx)) >= self._min_step:
-                self._jacobian.update(dx, y - self._reference[1])
-                self._reference = (tcp[:2].copy(), y.copy())
+        self._jacobian.observe(tcp[:2], y)
         u = self._controller.command(y, self._y_star)
         self._motion.move_with(np.array([u[0], u[1], 2.0 * (self._hold_z - tcp[2])]))
         return NodeStatus.RUNNING
@@ -207,12 +186,11 @@ class DeformationControl(TaskNode, StatefulActionNode):
         """None (the identity) unless a rigidity length is set; then the prior from where
         the features are now (the held one at the gripper, a hidden one where it was last
         seen, or at its target if never)."""
-        from ..control.deformation import diminishing_rigidity
-
         length = self.get_input("rigidity_length")
         if length <= 0.0:
             return None
-        frame = self.task.features.features()
+        task = self.task
+        frame = task.observe()
         rows = []
         for fid in self._ids:
             index = int(np.flatnonzero(frame.ids == fid)[0])
@@ -221,39 +199,33 @@ class DeformationControl(TaskNode, StatefulActionNode):
             elif frame.visible[index]:
                 rows.append(frame.xyz[index, :2])
             else:
-                seen = self.task.features.last_seen(fid)
-                rows.append(seen[0] if seen is not None else self.task.targets[fid])
+                seen = task.memory.last_seen(fid)
+                rows.append(seen.xy if seen is not None else task.targets[fid])
         return diminishing_rigidity(np.array(rows), tcp[:2], length)
 
     def _grasped_feature(self, tcp: np.ndarray) -> int:
         """The controlled feature held by the gripper: the port, else the grasp's, else the
-        visible one nearest the tcp."""
+        visible one nearest the tcp (-1: none). The memory then tracks it as the held one."""
+        task = self.task
+        memory = task.memory
         chosen = self.get_input("grasped_feature")
-        if chosen >= 0:
-            return chosen
-        if self.task.held is not None:
-            return self.task.held.feature_id
-        frame = self.task.features.features()
-        best, best_distance = -1, float("inf")
-        for index, fid in enumerate(frame.ids):
-            if int(fid) in self._ids and frame.visible[index]:
-                distance = float(np.linalg.norm(frame.xyz[index, :2] - tcp[:2]))
-                if distance < best_distance:
-                    best, best_distance = int(fid), distance
-        return best
-
-    def _stagnated(self, now: float, error: float) -> bool:
-        history = self._history
-        history.append((now, error))
-        while history and now - history[0][0] > self._window:
-            history.popleft()
-        if now - history[0][0] < 0.9 * self._window:
-            return False
-        return history[0][1] - min(e for _, e in history) < self.get_input("min_progress")
+        if chosen < 0 and memory.held is not None:
+            return memory.held.feature_id
+        if chosen < 0:
+            chosen = nearest_visible_feature(task.observe(), tcp, among=self._ids)
+            if chosen is None:
+                return -1
+        if memory.held is None or memory.held.feature_id != chosen:
+            seen = memory.last_seen(chosen)
+            if seen is not None:  # not pulled before now: it is where it was seen
+                memory.hold(chosen, seen.xy, tcp[:2])
+            else:
+                memory.release()
+        return int(chosen)
 
     def _finish(self, status: NodeStatus, why: str) -> NodeStatus:
         self._motion.stop()
-        error = getattr(self, "_last_error", float("nan"))
+        error = self._last_error
         self.set_output("final_error", error)
         self.task.log.event(self.clock.now(), f"deformation control {status.name}: {why} "
                             f"(error {error:.4f} m)")  # fmt: skip

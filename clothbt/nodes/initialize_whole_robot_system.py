@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from ..bt import InputPort, NodeStatus, StatefulActionNode
-from ._task_node import TaskNode
+from clothbt.bt import InputPort, NodeStatus, PortInfo, StatefulActionNode
+from clothbt.task import TaskNode
 
 
 class InitializeWholeRobotSystem(TaskNode, StatefulActionNode):
@@ -13,7 +13,7 @@ class InitializeWholeRobotSystem(TaskNode, StatefulActionNode):
     """
 
     @classmethod
-    def provided_ports(cls):
+    def provided_ports(cls) -> list[PortInfo]:
         return [InputPort("timeout", float, 20.0, "s allowed for homing and standing up")]
 
     def on_start(self) -> NodeStatus:

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from ..bt import ConditionNode, InputPort, NodeStatus
-from ._task_node import TaskNode
+from clothbt.bt import ConditionNode, InputPort, NodeStatus, PortInfo
+from clothbt.task import TaskNode
 
 
 class IsClothFlattened(TaskNode, ConditionNode):
@@ -14,7 +14,7 @@ class IsClothFlattened(TaskNode, ConditionNode):
     """
 
     @classmethod
-    def provided_ports(cls):
+    def provided_ports(cls) -> list[PortInfo]:
         return [
             InputPort("tolerance", float, 0.0, "m; 0 means the scene's tolerance"),
         ]
@@ -22,7 +22,7 @@ class IsClothFlattened(TaskNode, ConditionNode):
     def tick(self) -> NodeStatus:
         task = self.task
         tolerance = self.get_input("tolerance") or task.scene.tolerance
-        errors = task.feature_errors(task.features.features())
+        errors = task.feature_errors(task.observe())
         if len(errors) < len(task.targets):
             return NodeStatus.FAILURE
         return NodeStatus.SUCCESS if max(errors.values()) <= tolerance else NodeStatus.FAILURE

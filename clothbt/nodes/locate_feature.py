@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from ..bt import InputPort, NodeStatus, OutputPort, SyncActionNode
-from ._task_node import TaskNode
+from clothbt.bt import InputPort, NodeStatus, OutputPort, PortInfo, SyncActionNode
+from clothbt.task import TaskNode
 
 
 class LocateFeature(TaskNode, SyncActionNode):
@@ -11,7 +11,7 @@ class LocateFeature(TaskNode, SyncActionNode):
     FAILURE if it is not visible now."""
 
     @classmethod
-    def provided_ports(cls):
+    def provided_ports(cls) -> list[PortInfo]:
         return [
             InputPort("feature_id", int, description="scene feature id"),
             OutputPort("grasp_point", list[float], description="x;y;z (m, world)"),
@@ -23,7 +23,7 @@ class LocateFeature(TaskNode, SyncActionNode):
         if fid not in task.targets:
             raise ValueError(f"feature {fid} is not a feature of the scene "
                              f"(features: {task.feature_ids()})")  # fmt: skip
-        frame = task.features.features()
+        frame = task.observe()
         index = list(frame.ids).index(fid)
         if not frame.visible[index]:
             return NodeStatus.FAILURE

@@ -5,10 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..bt import InputPort, NodeStatus, StatefulActionNode
-from ._context import HeldFeature
-from ._task_node import TaskNode
-from ._tcp_motion import TcpMotion
+from clothbt.bt import InputPort, NodeStatus, PortInfo, StatefulActionNode
+from clothbt.task import TaskNode, TcpMotion, nearest_visible_feature
 
 _APPROACH, _DESCEND, _CLOSE, _CHECK = "approach", "descend", "close", "check"
 MIN_CHECK_DISTANCE = 0.01  # m: well above the marker noise (about 2 mm), so a follow shows
@@ -21,14 +19,15 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
     within `check_period`, that the feature moved with the gripper (at least
     `follow_ratio` of the gripper's motion).
 
-    The table height is perceived with Gaussian noise (`height_noise`), so a grasp can close
-    above the cloth and miss. On a miss the gripper opens, a uniformly distributed vertical
-    offset (within +-`offset_range`) is added for the next attempt, and the node returns
-    FAILURE: wrap it in RetryUntilSuccessful.
+    The table height is the robot's perception of it (`TaskContext.table_height_sensor`: in
+    simulation with the scene's `simulation.table_height_noise`), so a grasp can close above
+    the cloth and miss. On a miss the gripper opens, a uniformly distributed vertical offset
+    (within +-`offset_range`) is added for the next attempt, and the node returns FAILURE:
+    wrap it in RetryUntilSuccessful.
     """
 
     @classmethod
-    def provided_ports(cls):
+    def provided_ports(cls) -> list[PortInfo]:
         return [
             InputPort("grasp_point", list[float], description="x;y;z (m, world) to grasp at"),
             InputPort("feature_id", int, -1, "feature expected to follow (-1: the closest)"),
@@ -40,7 +39,6 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
                 "beside the marker so that the gripper does not hide it from the camera",
             ),
             InputPort("approach_height", float, 0.08, "m above the grasp point to start from"),
-            InputPort("height_noise", float, 0.008, "m, std of the perceived table height"),
             InputPort("offset_range", float, 0.01, "m, range of the vertical retry offset"),
             InputPort("check_distance", float, 0.03, "m moved horizontally to test the grasp"),
             InputPort("check_period", float, 1.5, "s allowed for the test move"),
@@ -49,9 +47,7 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
             InputPort("timeout", float, 20.0, "s allowed for one attempt"),
         ]
 
-    def __init__(self, name, config):
-        super().__init__(name, config)
-        self._offset = 0.0  # m, vertical offset kept across retries
+    _offset = 0.0  # m, vertical offset, kept across retries (set on the instance by a miss)
 
     def on_start(self) -> NodeStatus:
         task = self.task
@@ -59,7 +55,7 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
         grasp = np.asarray(self.get_input("grasp_point"), float)
         if grasp.shape != (3,):
             raise ValueError(f"grasp_point must be x;y;z, got {grasp.tolist()}")
-        perceived_table = task.table_height + task.rng.normal(0.0, self.get_input("height_noise"))
+        perceived_table = task.table_height_sensor.table_height()
         # The IK keeps the tcp its clearance above the table top: never aim below that.
         lowest = task.table_height + task.ik.settings.tcp_clearance
         arm_base = self._motion.arm_base_position()
@@ -74,8 +70,8 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
         self._deadline = self.clock.now() + self.get_input("timeout")
         self._speed = self.get_input("speed")
         task.log.grasp_attempts += 1
-        distance = float(np.linalg.norm(self._grasp - arm_base))
-        if distance > task.reach:
+        if not task.reaches(self._grasp, arm_base):
+            distance = float(np.linalg.norm(self._grasp - arm_base))
             return self._missed(
                 f"grasp point {np.round(self._grasp, 3).tolist()} is {distance:.3f} m from the "
                 f"arm base, beyond the reach of {task.reach:.3f} m"
@@ -97,15 +93,17 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
                 self._phase = _CLOSE
         elif self._phase == _CLOSE:
             if task.gripper.is_closed():
-                self._start_check(now)
+                return self._start_check(now)
         elif self._phase == _CHECK:
             return self._check(now)
         return NodeStatus.RUNNING
 
-    def _start_check(self, now: float) -> None:
+    def _start_check(self, now: float) -> NodeStatus:
         task = self.task
-        frame = task.features.features()
-        fid = self._feature if self._feature >= 0 else self._closest(frame)
+        frame = task.observe()
+        fid = self._feature if self._feature >= 0 else nearest_visible_feature(frame, self._grasp)
+        if fid is None:
+            return self._missed("no feature visible near the grasp to check it with")
         self._feature = fid
         index = int(np.flatnonzero(frame.ids == fid)[0])
         self._feature_start = frame.xyz[index, :2].copy() if frame.visible[index] else None
@@ -120,11 +118,7 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
         self._check_goal = self._tcp_start + np.array([*direction, 0.0]) * distance
         self._check_deadline = now + self.get_input("check_period")
         self._phase = _CHECK
-
-    def _closest(self, frame) -> int:
-        distances = np.linalg.norm(frame.xyz[:, :2] - self._grasp[:2], axis=1)
-        distances[~frame.visible] = np.inf
-        return int(frame.ids[int(np.argmin(distances))])
+        return NodeStatus.RUNNING
 
     def _check(self, now: float) -> NodeStatus:
         task = self.task
@@ -132,7 +126,7 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
         if not arrived and now < self._check_deadline:
             return NodeStatus.RUNNING
         self._motion.stop()
-        frame = task.features.features()
+        frame = task.observe()
         index = int(np.flatnonzero(frame.ids == self._feature)[0])
         if not frame.visible[index] or self._feature_start is None:
             if now < self._check_deadline:
@@ -141,10 +135,11 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
             # back on the gripper's own contact sensing.
             if task.gripper.is_grasping():
                 seen = self._feature_start
-                task.held = HeldFeature(
-                    self._feature, seen if seen is not None else self._feature_seen_xy,
-                    self._tcp_start[:2].copy(),
-                )  # fmt: skip
+                task.memory.hold(
+                    self._feature,
+                    seen if seen is not None else self._feature_seen_xy,
+                    self._tcp_start[:2],
+                )
                 task.log.grasp_successes += 1
                 task.log.event(now, f"grasp: feature {self._feature} hidden by the gripper; "
                                "the gripper reports contact")  # fmt: skip
@@ -153,8 +148,7 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
         moved = float(np.linalg.norm(frame.xyz[index, :2] - self._feature_start))
         gripper_moved = float(np.linalg.norm(self._motion.tcp_position()[:2] - self._tcp_start[:2]))
         if gripper_moved > 1e-3 and moved >= self.get_input("follow_ratio") * gripper_moved:
-            task.held = HeldFeature(self._feature, frame.xyz[index, :2].copy(),
-                                    self._motion.tcp_position()[:2])  # fmt: skip
+            task.memory.hold(self._feature, frame.xyz[index, :2], self._motion.tcp_position()[:2])
             task.log.grasp_successes += 1
             task.log.event(now, f"grasp: feature {self._feature} follows the gripper")
             return NodeStatus.SUCCESS
@@ -164,7 +158,7 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
 
     def _missed(self, why: str) -> NodeStatus:
         task = self.task
-        task.held = None
+        task.memory.release()
         self._motion.stop()
         task.gripper.open()
         span = self.get_input("offset_range")

@@ -2,19 +2,16 @@
 
 from __future__ import annotations
 
-import numpy as np
-
-from ..bt import InputPort, NodeStatus, OutputPort, StatefulActionNode
-from ._survey import SurveyPose
-from ._task_node import TaskNode
-from ._tcp_motion import TcpMotion
+from clothbt.adapters import FeatureFrame
+from clothbt.bt import InputPort, NodeStatus, OutputPort, PortInfo, StatefulActionNode
+from clothbt.task import NothingToFix, SurveyPose, TaskNode, choose_regrasp
 
 
 class SelectGraspFeature(TaskNode, StatefulActionNode):
     """Open the gripper, fold the arm out of the camera's view (the robot's `arm.survey`
     angles), choose the visible feature furthest from its target among those whose grasp
     point and target the arm reaches from where the base stands, and bring the arm home to
-    grasp it. RUNNING until the arm is home.
+    grasp it (`clothbt.task.choose_regrasp` makes the choice). RUNNING until the arm is home.
 
     This is the regrasp after a local minimum (the paper's assumption 3): a single grasp
     point cannot pull every feature home, a second one nearer the lagging feature can.
@@ -22,7 +19,7 @@ class SelectGraspFeature(TaskNode, StatefulActionNode):
     """
 
     @classmethod
-    def provided_ports(cls):
+    def provided_ports(cls) -> list[PortInfo]:
         return [
             InputPort("features", list[int], [], "candidate feature ids (empty: all)"),
             InputPort("tolerance", float, 0.0, "m; a feature within it of its target is done "
@@ -35,7 +32,7 @@ class SelectGraspFeature(TaskNode, StatefulActionNode):
     def on_start(self) -> NodeStatus:
         task = self.task
         task.gripper.open()
-        task.held = None
+        task.memory.release()
         self._survey = SurveyPose(task)
         self._deadline = self.clock.now() + self.get_input("timeout")
         self._chosen: NodeStatus | None = None
@@ -60,32 +57,21 @@ class SelectGraspFeature(TaskNode, StatefulActionNode):
         task.arm.stop()
         return self._chosen
 
-    def _choose(self, frame) -> NodeStatus:
+    def _choose(self, frame: FeatureFrame) -> NodeStatus:
         task = self.task
-        tolerance = self.get_input("tolerance") or task.scene.tolerance
-        candidates = set(self.get_input("features") or task.feature_ids())
-        errors = task.feature_errors(frame)
-        arm_base = TcpMotion(task).arm_base_position()
-
-        def reachable(xy: np.ndarray) -> bool:
-            point = np.array([*xy, task.table_height])
-            return float(np.linalg.norm(point - arm_base)) <= task.reach
-
-        pending = sorted(
-            (fid for fid, error in errors.items() if fid in candidates and error > tolerance),
-            key=lambda fid: -errors[fid],
-        )
-        for fid in pending:
-            grasp_xy = frame.xy_of(fid)
-            if reachable(grasp_xy) and reachable(task.targets[fid]):
-                self.set_output("feature_id", int(fid))
-                self.set_output("grasp_point", [*map(float, grasp_xy), float(task.table_height)])
-                task.log.event(self.clock.now(), f"regrasp: feature {fid} "
-                               f"({errors[fid]:.3f} m off)")  # fmt: skip
-                return NodeStatus.SUCCESS
-        off = ", ".join(f"{fid} ({errors[fid]:.3f} m)" for fid in pending) or "none"
-        task.log.event(self.clock.now(), f"regrasp: no reachable feature to fix; off: {off}")
-        return NodeStatus.FAILURE
+        try:
+            choice = choose_regrasp(
+                task, frame, candidates=set(self.get_input("features") or task.feature_ids()),
+                tolerance=self.get_input("tolerance") or task.scene.tolerance,
+            )  # fmt: skip
+        except NothingToFix as exc:
+            task.log.event(self.clock.now(), f"regrasp: {exc}")
+            return NodeStatus.FAILURE
+        self.set_output("feature_id", choice.feature_id)
+        self.set_output("grasp_point", [float(v) for v in choice.grasp_point])
+        task.log.event(self.clock.now(), f"regrasp: feature {choice.feature_id} "
+                       f"({choice.error:.3f} m off)")  # fmt: skip
+        return NodeStatus.SUCCESS
 
     def on_halted(self) -> None:
         self.task.arm.stop()

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from ..bt import NodeStatus, SyncActionNode
-from ._task_node import TaskNode
+from clothbt.bt import NodeStatus, SyncActionNode
+from clothbt.task import TaskNode
 
 
 class StopRobot(TaskNode, SyncActionNode):
@@ -22,5 +22,5 @@ class ReleaseCloth(TaskNode, SyncActionNode):
     def tick(self) -> NodeStatus:
         self.task.arm.stop()
         self.task.gripper.open()
-        self.task.held = None
+        self.task.memory.release()
         return NodeStatus.SUCCESS

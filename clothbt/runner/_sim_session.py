@@ -26,7 +26,7 @@ class SimSession:
         gui: bool = False, noise_std: float = 0.0, dropout: float = 0.0,
         cache_dir: str | Path | None = None,
     ):  # fmt: skip
-        from ..adapters.sim import GroundTruthFeatureSensor, SimWorld
+        from ..adapters.sim import GroundTruthFeatureSensor, NoisyTableHeight, SimWorld
 
         self.robot = robot
         self.scene = scene
@@ -44,15 +44,18 @@ class SimSession:
             else:
                 raise ValueError(f"--features must be camera or ground_truth, not {features!r}")
             world = self.world
+            rng = np.random.default_rng(self.seed)  # the task's; the simulated perception's
+            table_height = NoisyTableHeight(
+                float(scene.table.height), scene.simulation.table_height_noise, rng
+            )
             self.task = build_task_context(
                 robot, scene, base=world.base, arm=world.arm, gripper=world.gripper,
                 features=self.sensor, clock=world.clock, control_period=self.period,
-                seed=self.seed,
+                seed=self.seed, rng=rng, table_height_sensor=table_height,
             )  # fmt: skip
         except BaseException:
             self.world.close()
             raise
-        self._dropout = dropout
         self._initial = self.world.ground_truth()
         self._time_to_tolerance: float | None = None
         self._record: TaskRecord | None = None

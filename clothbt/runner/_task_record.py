@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from ..adapters import FeatureFrame
-from ..nodes import TaskContext
+from ..task import TaskContext
 from ._time_series import TimeSeriesRecorder
 
 
@@ -32,7 +32,7 @@ class TaskRecord:
         if self._last_pose is not None:
             self.path_length += float(np.linalg.norm(pose[:2] - self._last_pose[:2]))
         self._last_pose = pose
-        frame = task.features.features()
+        frame = task.observe()  # the task's feature memory sees every frame
         measured = {int(fid): frame.xyz[i, :2] for i, fid in enumerate(frame.ids)
                     if frame.visible[i]}  # fmt: skip
         stacked = self.series.record(now, node, tuple(pose), measured, task.targets, gt_error)

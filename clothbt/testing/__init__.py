@@ -1,7 +1,9 @@
 """Test support for clothbt adapters and nodes: simple fakes and a contract-test kit.
 
 Fakes (deterministic, integrate exactly on any clock, e.g. `clothbt.bt.ManualClock`):
-`FakeBase`, `FakeArm`, `FakeGripper`, `FakeFeatureSensor`, and `fake_task_context()`.
+`FakeBase`, `FakeArm`, `FakeGripper`, `FakeFeatureSensor`, and `fake_task_context()`: a
+complete `clothbt.task.TaskContext` (a `FakeTaskContext`) of them with the real
+configuration and control models.
 
 Contract kit: run it against your own adapter to check it honours its Protocol::
 
@@ -23,20 +25,23 @@ from ._contract import (
 )
 from ._contract_arm import ArmContract, check_arm
 from ._contract_base import BaseLimits, MobileBaseContract, check_mobile_base
+from ._contract_clock import ClockContract, check_clock
 from ._contract_features import FeatureSensorContract, check_feature_sensor
 from ._contract_gripper import GripperContract, check_gripper
+from ._contract_table_height import TableHeightSensorContract, check_table_height_sensor
 from ._fake_arm import FakeArm
 from ._fake_base import FakeBase
 from ._fake_device import FakeDevice
 from ._fake_features import FakeFeatureSensor
 from ._fake_gripper import FakeGripper
 from ._robot_contracts import check_robot, robot_contracts
-from ._task_context import fake_task_context
+from ._task_context import FakeTaskContext, fake_task_context
 
 __all__ = [
     "ArmContract",
     "BaseLimits",
     "ClauseResult",
+    "ClockContract",
     "ContractReport",
     "ContractViolation",
     "FakeArm",
@@ -44,14 +49,18 @@ __all__ = [
     "FakeDevice",
     "FakeFeatureSensor",
     "FakeGripper",
+    "FakeTaskContext",
     "FeatureSensorContract",
     "GripperContract",
     "MobileBaseContract",
+    "TableHeightSensorContract",
     "check_arm",
+    "check_clock",
     "check_feature_sensor",
     "check_gripper",
     "check_mobile_base",
     "check_robot",
+    "check_table_height_sensor",
     "fake_task_context",
     "robot_contracts",
 ]

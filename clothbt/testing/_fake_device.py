@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from clothbt.adapters import Clock
-from clothbt.adapters.hardware._errors import DeviceTimeoutError
+from clothbt.adapters.hardware import DeviceTimeoutError
 
 
 class FakeDevice:

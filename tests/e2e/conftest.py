@@ -30,7 +30,8 @@ def simulate(tree: str | Path, scene: str, tmp_path: Path, *, robot: str = "a1_g
         factory.register_behavior_tree_from_text(tree_text)
     else:
         factory.register_behavior_tree_from_file(ROOT / "trees" / tree)
-    scene_path = SCENES / scene if (SCENES / scene).exists() else ROOT / "scenes" / scene
+    scene_path = next(p for p in (SCENES / scene, ROOT / "scenes" / scene, Path(scene))
+                      if p.exists())  # fmt: skip
     folder = RunFolder("e2e", path=tmp_path / "run")
     options.setdefault("features", "ground_truth")
     run_in_simulation(factory, folder, load_robot(ROOT / "robots" / f"{robot}.yaml"),

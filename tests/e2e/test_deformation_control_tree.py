@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
+
+SCENES = Path(__file__).parent / "scenes"
 
 
 def test_features_are_regulated_from_one_grasp(run, tmp_path):
@@ -58,16 +62,20 @@ MISSING_TREE = """
   <InitializeWholeRobotSystem/>
   <LocateFeature feature_id="3" grasp_point="{grasp}"/>
   <RetryUntilSuccessful num_attempts="8">
-    <MoveEndEffectorAndCheck grasp_point="{grasp}" feature_id="3" height_noise="0.02"/>
+    <MoveEndEffectorAndCheck grasp_point="{grasp}" feature_id="3"/>
   </RetryUntilSuccessful>
 </Sequence></BehaviorTree></root>
 """
 
 
-def test_grasp_misses_are_recovered_by_the_retry(run):
-    """With 2 cm of perceived-height noise some grasps close above the cloth; the vertical
-    offset added after each miss and RetryUntilSuccessful recover."""
-    summary = run(None, "small_condition.yaml", tree_text=MISSING_TREE, seed=3)
+def test_grasp_misses_are_recovered_by_the_retry(run, tmp_path):
+    """With 2 cm of perceived-height noise (the scene's simulated sensing) some grasps close
+    above the cloth; the vertical offset added after each miss and RetryUntilSuccessful
+    recover."""
+    scene = tmp_path / "noisy_height.yaml"
+    text = (SCENES / "small_condition.yaml").read_text()
+    scene.write_text(text + "simulation: {table_height_noise: 0.02}\n")
+    summary = run(None, str(scene), tree_text=MISSING_TREE, seed=3)
     assert summary["status"] == "SUCCESS", summary["events"]
     assert summary["grasp_attempts"] > summary["grasp_successes"] == 1
     assert any("grasp missed" in message for _, message in summary["events"])

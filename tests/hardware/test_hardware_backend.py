@@ -11,7 +11,7 @@ from typer.testing import CliRunner
 
 from clothbt.cli import app
 from clothbt.config import load_scene
-from clothbt.runner._task_setup import scene_targets
+from clothbt.task import scene_targets
 
 ROOT = Path(__file__).resolve().parents[2]
 TREE = """<root BTCPP_format="4"><BehaviorTree ID="T"><Sequence>
@@ -89,3 +89,40 @@ def test_missing_hardware_section_is_exit_2_with_the_fix(tmp_path):
                                       "--scene", str(ROOT / "scenes/condition1.yaml")])  # fmt: skip
     assert result.exit_code == 2
     assert "hardware" in result.output and "docs/hardware-adapters.md" in result.output
+
+
+PERCEIVE = """
+from clothbt.bt import NodeStatus, OutputPort, SyncActionNode
+from clothbt.task import TaskNode
+
+
+class PerceiveTableHeight(TaskNode, SyncActionNode):
+    @classmethod
+    def provided_ports(cls):
+        return [OutputPort("heights", list[float])]
+
+    def tick(self):
+        sensor = self.task.table_height_sensor
+        self.set_output("heights", [sensor.table_height() for _ in range(50)])
+        return NodeStatus.SUCCESS
+"""
+
+
+def test_hardware_runs_perceive_the_table_height_without_simulated_noise(tmp_path):
+    """The 8 mm height noise belongs to the simulation; a hardware run gets the scene's
+    height as it is."""
+    plugins = tmp_path / "plugins"
+    plugins.mkdir()
+    (plugins / "perceive.py").write_text(PERCEIVE)
+    tree = tmp_path / "t.xml"
+    tree.write_text('<root BTCPP_format="4"><BehaviorTree ID="T">'
+                    '<PerceiveTableHeight heights="{heights}"/></BehaviorTree></root>')  # fmt: skip
+    out = tmp_path / "run"
+    result = CliRunner().invoke(app, [
+        "run", str(tree), "--backend", "hardware", "--plugins", str(plugins),
+        "--robot", str(robot_file(tmp_path, targets_xyz())),
+        "--scene", str(ROOT / "scenes/condition1.yaml"), "--out", str(out),
+    ])  # fmt: skip
+    assert result.exit_code == 0, result.output
+    heights = json.loads((out / "summary.json").read_text())["blackboard"]["heights"]
+    assert heights == [load_scene(ROOT / "scenes/condition1.yaml").table.height] * 50

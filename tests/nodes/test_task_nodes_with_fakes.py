@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-from types import SimpleNamespace
-
 import pytest
 
 from clothbt.bt import BehaviorTreeFactory, ManualClock, NodeStatus
-from clothbt.nodes import NoRobotError, register_task_nodes
+from clothbt.nodes import register_task_nodes
+from clothbt.task import NoRobotError
 from clothbt.testing import fake_task_context
 
 TARGETS = {1: (0.3, 0.0), 2: (-0.3, 0.0), 3: (-0.3, -0.3), 4: (0.3, -0.3)}
@@ -25,9 +24,7 @@ def tree_of(body: str, ctx):
 
 
 def context(**kwargs):
-    ctx = fake_task_context(TARGETS, **kwargs)
-    ctx.scene = SimpleNamespace(tolerance=0.03)
-    return ctx
+    return fake_task_context(TARGETS, **kwargs)  # the scene's tolerance: 0.03 m
 
 
 def test_is_cloth_flattened_needs_every_feature_visible_and_within_tolerance():

@@ -153,3 +153,23 @@ def test_a_robot_left_alone_stays_exactly_where_it_was_posed(make_world, a1_robo
     world.step(480)
     assert np.array_equal(snapshot(), before)
     assert np.array_equal(world.tcp_pose_in_world()[0], tool_before)
+
+
+def test_the_simulated_table_height_is_perceived_with_the_scenes_noise(a1_robot, small_scene):
+    """SimSession gives the task a NoisyTableHeight with the scene's std, on the run's rng."""
+    from clothbt.adapters.sim import NoisyTableHeight
+    from clothbt.runner import SimSession
+
+    noisy = small_scene.model_copy(update={"simulation": small_scene.simulation.model_copy(
+        update={"table_height_noise": 0.008})})  # fmt: skip
+    session = SimSession(a1_robot, noisy, features="ground_truth", seed=4)
+    try:
+        sensor = session.task.table_height_sensor
+        assert isinstance(sensor, NoisyTableHeight)
+        heights = np.array([sensor.table_height() for _ in range(2000)])
+    finally:
+        session.close()
+    assert abs(heights.mean() - small_scene.table.height) < 0.001
+    assert heights.std() == pytest.approx(0.008, rel=0.1)
+    again = NoisyTableHeight(0.28, 0.008, np.random.default_rng(4))
+    assert again.table_height() != again.table_height()  # a new measurement per call

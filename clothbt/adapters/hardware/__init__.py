@@ -3,7 +3,7 @@ the OpenCV camera + ArUco feature sensor and its camera file."""
 
 from __future__ import annotations
 
-from clothbt.config._hardware import DeviceOptions, HardwareConfig
+from clothbt.config import DeviceOptions, HardwareConfig
 
 from ._errors import (
     DeviceTimeoutError,

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from clothbt.adapters import Arm, Clock, FeatureSensor, Gripper, MobileBase
-from clothbt.config._hardware import HardwareConfig
+from clothbt.config import HardwareConfig
 
 from ._errors import HardwareConfigError
 from ._protocol_check import protocol_problems

@@ -16,6 +16,7 @@ from ._errors import SimulationError
 from ._feature_sensor import GroundTruthFeatureSensor
 from ._gripper import SimGripper
 from ._ground_truth import GroundTruth
+from ._table_height import NoisyTableHeight
 from ._validate import check_robot_urdfs
 from ._world import SimWorld
 
@@ -23,6 +24,7 @@ __all__ = [
     "ClothGrid",
     "GroundTruth",
     "GroundTruthFeatureSensor",
+    "NoisyTableHeight",
     "SimArm",
     "SimClock",
     "SimGripper",

@@ -55,7 +55,6 @@ class SimWorld:
         self.robot_config = robot
         self.scene_config = scene
         self.seed = scene.seed if seed is None else int(seed)
-        self.rng = np.random.default_rng(self.seed)
         self.dt = float(scene.simulation.timestep)
         self.client = p.connect(p.GUI if gui else p.DIRECT)
         if self.client < 0:

@@ -5,12 +5,14 @@ from __future__ import annotations
 from .broyden import BroydenJacobian, identity_per_feature
 from .controller import DeformationController, damped_pseudo_inverse, saturate
 from .rigidity import diminishing_rigidity
+from .stagnation import StagnationDetector
 from .table_barrier import BarrierCommand, TableBarrierDeformationController
 
 __all__ = [
     "BarrierCommand",
     "BroydenJacobian",
     "DeformationController",
+    "StagnationDetector",
     "TableBarrierDeformationController",
     "damped_pseudo_inverse",
     "diminishing_rigidity",

@@ -32,6 +32,10 @@ class BroydenJacobian:
     by dx^T dx would amplify it. dx is the end-effector displacement (m), dy the task change
     (units of the task, here m), so J is dimensionless for position features.
 
+    Fed per control step with `observe(x, y)` (the end effector and the task vector now), it
+    accumulates small steps: the update comes once the end effector has moved `min_step`
+    from where the last one left it. `interrupt()` after a gap in the measurements.
+
     `alpha` in (0, 1] trades update speed (1 = the new J reproduces the last step exactly)
     against noise rejection. `J0=None` starts from `identity_per_feature` (see there).
     """
@@ -67,6 +71,28 @@ class BroydenJacobian:
         self.J = initial
         self.n_updates = 0
         self.n_skipped = 0
+        self._reference: tuple[np.ndarray, np.ndarray] | None = None  # (x, y) of the last update
+
+    def observe(self, x: np.ndarray, y: np.ndarray) -> bool:
+        """The end effector is at `x` (n_input) and the task at `y` (n_task): update J with
+        the step from the reference once it is at least `min_step` long (then the reference
+        moves here). True when J was updated."""
+        x = np.array(x, dtype=float).reshape(self.n_input)
+        y = np.array(y, dtype=float).reshape(self.n_task)
+        if self._reference is None:
+            self._reference = (x, y)
+            return False
+        x_ref, y_ref = self._reference
+        dx = x - x_ref
+        if float(dx @ dx) < self.min_step * self.min_step:
+            return False
+        updated = self.update(dx, y - y_ref)
+        self._reference = (x, y)
+        return updated
+
+    def interrupt(self) -> None:
+        """The measurements had a gap: the next `observe` starts a new reference."""
+        self._reference = None
 
     def update(self, dx: np.ndarray, dy: np.ndarray) -> bool:
         """Fold in one observed step; returns False (and leaves J unchanged) when skipped."""
@@ -88,3 +114,4 @@ class BroydenJacobian:
         self.J = self._initial.copy()
         self.n_updates = 0
         self.n_skipped = 0
+        self._reference = None

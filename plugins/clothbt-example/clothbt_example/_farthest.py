@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from clothbt.bt import InputPort, NodeStatus, OutputPort, PortInfo, SyncActionNode
-from clothbt.nodes._task_node import TaskNode
+from clothbt.task import TaskNode
 
 from ._ports import chosen_ids, feature_ids_port
 
@@ -34,7 +34,7 @@ class SelectFarthestFeature(TaskNode, SyncActionNode):
     def tick(self) -> NodeStatus:
         task = self.task
         ids = chosen_ids(task, self.get_input("feature_ids"))
-        frame = task.features.features()  # one frame: errors and positions agree
+        frame = task.observe()  # one frame: errors and positions agree
         errors = {i: e for i, e in task.feature_errors(frame).items() if i in ids}
         if not errors:
             return NodeStatus.FAILURE

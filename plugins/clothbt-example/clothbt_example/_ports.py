@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from clothbt.bt import InputPort, OutputPort, PortInfo
-from clothbt.nodes._context import TaskContext
+from clothbt.task import TaskContext
 
 
 def feature_ids_port() -> PortInfo:
@@ -26,6 +26,6 @@ def chosen_ids(task: TaskContext, requested: list[int]) -> list[int]:
 
 def missing_ids(task: TaskContext, ids: list[int]) -> list[int]:
     """Ids among `ids` that the latest frame does not see (unknown ids count as missing)."""
-    frame = task.features.features()
+    frame = task.observe()
     seen = {int(i) for i, visible in zip(frame.ids, frame.visible, strict=True) if visible}
     return [i for i in ids if i not in seen]

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from clothbt.bt import ConditionNode, InputPort, NodeStatus, PortInfo, StatefulActionNode
-from clothbt.nodes._task_node import TaskNode
+from clothbt.task import TaskNode
 
 from ._ports import chosen_ids, feature_ids_port, missing_ids, missing_port
 

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-from ..bt import BehaviorTreeError
+from typing import cast
+
+from ..bt import BehaviorTreeError, TreeNode
 from ._context import TaskContext
 
 
@@ -11,7 +13,9 @@ class NoRobotError(BehaviorTreeError):
 
 
 class TaskNode:
-    """Mix into a clothbt.bt node class: `self.task` is the run's TaskContext.
+    """Mix into a clothbt.bt node class (first): `self.task` is the run's TaskContext::
+
+        class GripperHolds(TaskNode, ConditionNode): ...
 
     Constructing the node needs no robot (so `clothbt validate` works anywhere); ticking
     it does.
@@ -19,10 +23,11 @@ class TaskNode:
 
     @property
     def task(self) -> TaskContext:
-        services = self.services  # type: ignore[attr-defined]
+        node = cast(TreeNode, self)  # the mixin sits on a clothbt.bt node class
+        services = node.services
         if not isinstance(services, TaskContext):
             raise NoRobotError(
-                f"node '{self.path}' ({self.registration_id}) drives a robot; run the tree "  # type: ignore[attr-defined]
+                f"node '{node.path}' ({node.registration_id}) drives a robot; run the tree "
                 "with a robot backend: clothbt run TREE --backend sim (or hardware)"
             )
         return services

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..adapters import FeatureFrame
 from ._context import TaskContext
 
 JOINT_GAIN = 3.0  # 1/s, joint-space P gain towards the survey angles
@@ -20,26 +21,21 @@ class SurveyPose:
 
     def __init__(self, task: TaskContext):
         self.task = task
-        robot = task.robot
-        self._goal = None if robot is None else np.asarray(robot.arm.survey_angles(), float)
+        self._goal = np.asarray(task.robot.arm.survey_angles(), float)
         self._arrived_at: float | None = None
-        if self._goal is None:
-            task.arm.home()  # no configuration (fakes): home is the survey pose
 
-    def step(self):
+    def step(self) -> FeatureFrame | None:
         task = self.task
         if self._arrived_at is None:
             if not self._move():
                 return None
             task.arm.stop()
             self._arrived_at = task.clock.now()
-        frame = task.features.features()
+        frame = task.observe()
         return frame if frame.timestamp >= self._arrived_at else None
 
     def _move(self) -> bool:
         task = self.task
-        if self._goal is None:
-            return task.arm.is_home()
         error = self._goal - np.asarray(task.arm.joint_positions(), float)
         if float(np.max(np.abs(error))) < ARRIVED:
             return True

@@ -18,26 +18,23 @@ class TcpMotion:
         self.task = task
         self.failures = 0
 
-    def configuration(self) -> np.ndarray:
-        task = self.task
-        return task.kinematics.configuration(task.base.pose(), task.arm.joint_positions())
+    def tcp_position(self) -> np.ndarray:
+        """(3,) m, tcp in the world frame."""
+        return self.task.tcp_position()
 
     def arm_base_position(self) -> np.ndarray:
         """(3,) m, the arm's root in the world frame."""
-        return self.task.kinematics.arm_base_position_in_world(self.configuration())
-
-    def tcp_position(self) -> np.ndarray:
-        """(3,) m, tcp in the world frame."""
-        return self.task.kinematics.tcp_position_in_world(self.configuration())
+        return self.task.arm_base_position()
 
     def move_with(self, velocity_in_world: np.ndarray) -> bool:
         """Send joint velocities realising this tcp velocity; False if the QP failed."""
-        result = self.task.ik.solve(self.configuration(), np.asarray(velocity_in_world, float))
+        task = self.task
+        result = task.ik.solve(task.configuration(), np.asarray(velocity_in_world, float))
         if not result.ok:
             self.failures += 1
-            self.task.arm.stop()
+            task.arm.stop()
             return False
-        self.task.arm.send_joint_velocities(result.arm_joint_velocities)
+        task.arm.send_joint_velocities(result.arm_joint_velocities)
         return True
 
     def move_towards(
