@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
+import importlib.util
 import os
 from pathlib import Path
 from typing import Annotated
 
-import pybullet_data
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, PrivateAttr, ValidationInfo
 
 PYBULLET_DATA_PREFIX = "pybullet_data/"
@@ -31,11 +31,23 @@ def resolve_path(text: str, base_dir: Path | None) -> Path:
     relative to the directory of the file that contains it.
     """
     if text.startswith(PYBULLET_DATA_PREFIX):
-        return Path(pybullet_data.getDataPath()) / text[len(PYBULLET_DATA_PREFIX) :]
+        return pybullet_data_folder() / text[len(PYBULLET_DATA_PREFIX) :]
     path = Path(os.path.expanduser(text))
     if not path.is_absolute() and base_dir is not None:
         path = base_dir / path
     return path.resolve()
+
+
+def pybullet_data_folder() -> Path:
+    """The folder of the `pybullet_data` package (shipped with PyBullet), found without
+    importing it: the configuration layer needs no simulator."""
+    spec = importlib.util.find_spec("pybullet_data")
+    if spec is None or not spec.submodule_search_locations:
+        raise ValueError(
+            "'pybullet_data/...' names a file shipped with PyBullet, which is not installed "
+            "(pip install pybullet), or write the file's own path"
+        )
+    return Path(next(iter(spec.submodule_search_locations)))
 
 
 def _existing_file(value: str, info: ValidationInfo) -> str:
