@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import sys
 
-from ..sweep._command import sweep as _sweep_command
+from ..sweep import sweep_command as _sweep_command
 from . import nodes as _nodes  # noqa: F401  (registers the command)
 from . import plot as _plot  # noqa: F401
 from . import run as _run  # noqa: F401

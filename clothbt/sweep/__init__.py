@@ -3,6 +3,7 @@
 Ray is imported only when a sweep runs (`clothbt run` does not pay its start-up).
 """
 
+from ._command import sweep as sweep_command
 from ._plan import BadScene, RunSpec, SweepSetupError, derive_seed
 from ._stats import quantile, wilson_interval
 from ._sweep import SweepOptions, SweepOutcome, run_sweep
@@ -16,5 +17,6 @@ __all__ = [
     "derive_seed",
     "quantile",
     "run_sweep",
+    "sweep_command",
     "wilson_interval",
 ]

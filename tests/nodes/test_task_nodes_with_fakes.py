@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-from types import SimpleNamespace
-
 import pytest
 
 from clothbt.bt import BehaviorTreeFactory, ManualClock, NodeStatus
-from clothbt.nodes import NoRobotError, register_task_nodes
+from clothbt.nodes import register_task_nodes
+from clothbt.task import NoRobotError
 from clothbt.testing import fake_task_context
 
 TARGETS = {1: (0.3, 0.0), 2: (-0.3, 0.0), 3: (-0.3, -0.3), 4: (0.3, -0.3)}
@@ -25,9 +24,7 @@ def tree_of(body: str, ctx):
 
 
 def context(**kwargs):
-    ctx = fake_task_context(TARGETS, **kwargs)
-    ctx.scene = SimpleNamespace(tolerance=0.03)
-    return ctx
+    return fake_task_context(TARGETS, **kwargs)  # the scene's tolerance: 0.03 m
 
 
 def test_is_cloth_flattened_needs_every_feature_visible_and_within_tolerance():
@@ -100,6 +97,6 @@ def test_a_robot_node_without_a_robot_says_which_backend_to_use():
 def test_cloth_nodes_are_in_the_exported_model_with_port_descriptions():
     model = factory().tree_nodes_model_xml()
     assert '<Action ID="DeformationControl">' in model
-    assert '<input_port name="gain" type="float" default="3.5">K, 1/s</input_port>' in model
+    assert '<input_port name="gain" type="double" default="3.5">K, 1/s</input_port>' in model
     assert '<Condition ID="IsClothFlattened">' in model
-    assert '<output_port name="grasp_point" type="list[float]">' in model
+    assert '<output_port name="grasp_point" type="std::vector&lt;double&gt;">' in model

@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 
 from clothbt.adapters.sim import GroundTruthFeatureSensor, SimulationError
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_legged_base_lies_until_it_stands_up(make_world, a1_robot, small_scene):
@@ -153,3 +156,44 @@ def test_a_robot_left_alone_stays_exactly_where_it_was_posed(make_world, a1_robo
     world.step(480)
     assert np.array_equal(snapshot(), before)
     assert np.array_equal(world.tcp_pose_in_world()[0], tool_before)
+
+
+PERCEIVE = """
+from clothbt.bt import NodeStatus, OutputPort, SyncActionNode
+from clothbt.task import TaskNode
+
+
+class PerceiveTableHeight(TaskNode, SyncActionNode):
+    @classmethod
+    def provided_ports(cls):
+        return [OutputPort("heights", list[float])]
+
+    def tick(self):
+        sensor = self.task.table_height_sensor
+        self.set_output("heights", [sensor.table_height() for _ in range(2000)])
+        return NodeStatus.SUCCESS
+"""
+
+
+def test_the_simulated_table_height_is_perceived_with_the_scenes_noise(tmp_path, small_scene):
+    """A sim run perceives the table top with the scene's `simulation.table_height_noise`
+    (default 8 mm std), drawn from the run's seeded generator."""
+    from clothbt.adapters.sim import NoisyTableHeight
+    from clothbt.runner import RunRequest, run
+
+    (tmp_path / "plugins").mkdir()
+    (tmp_path / "plugins/perceive.py").write_text(PERCEIVE)
+    tree = tmp_path / "t.xml"
+    tree.write_text('<root BTCPP_format="4"><BehaviorTree ID="T">'
+                    '<PerceiveTableHeight heights="{heights}"/></BehaviorTree></root>')  # fmt: skip
+    outcome = run(RunRequest(
+        tree, scene_file=ROOT / "scenes/test_small.yaml", features="ground_truth",
+        plugin_dirs=(tmp_path / "plugins",), out_dir=tmp_path / "run",
+    ))  # fmt: skip
+    assert outcome.status == "SUCCESS", outcome.error
+    heights = np.array(outcome.summary["blackboard"]["heights"])
+    assert abs(heights.mean() - small_scene.table.height) < 0.001
+    assert heights.std() == pytest.approx(small_scene.simulation.table_height_noise, rel=0.1)
+    assert small_scene.simulation.table_height_noise == 0.008
+    again = NoisyTableHeight(0.28, 0.008, np.random.default_rng(4))
+    assert again.table_height() != again.table_height()  # a new measurement per call

@@ -6,7 +6,7 @@ from __future__ import annotations
 import os
 
 from clothbt.bt import ConditionNode, InputPort, NodeStatus
-from clothbt.nodes._task_node import TaskNode
+from clothbt.task import TaskNode
 
 
 class CrashIfScene(TaskNode, ConditionNode):
