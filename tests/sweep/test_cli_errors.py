@@ -51,7 +51,7 @@ def test_scenes_or_random_are_needed_and_globs_must_match(tmp_path):
     write_scenes(tmp_path / "s", {"only": bad})
     result = _sweep(tree, "--scenes", tmp_path / "s" / "*.yaml", "--out", tmp_path / "o")
     assert result.exit_code == 2
-    assert "only.yaml: tolerance: must be > 0" in result.output
+    assert "only.yaml: tolerance: must be in (0, 10] (got -1)" in result.output
     assert "nothing to run" in result.output
 
 

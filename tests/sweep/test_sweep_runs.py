@@ -99,7 +99,7 @@ def test_a_process_killed_by_a_plugin_node_is_an_error_with_its_log(sweep):
 
 def test_a_bad_scene_is_reported_with_file_and_field_and_skipped(sweep):
     out, result, _ = sweep
-    assert "zz_bad.yaml: cloth.size[0]: must be > 0" in result.output
+    assert "zz_bad.yaml: cloth.size[0]: must be in (0, 20] (got -0.7)" in result.output
     assert "Traceback" not in result.output
     summary = json.loads((out / "summary.json").read_text())
     assert [Path(b["file"]).name for b in summary["bad_scenes"]] == ["zz_bad.yaml"]
