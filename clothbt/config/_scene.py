@@ -127,7 +127,8 @@ class CameraConfig(StrictModel):
 
 
 class SimulationConfig(StrictModel):
-    """Physics stepping and the health limits beyond which a run stops with an error."""
+    """Physics stepping, the health limits beyond which a run stops with an error, and the
+    simulated robot's sensing errors."""
 
     timestep: float = Field(default=1.0 / 240.0, ge=1e-4, le=0.05, description="s")
     max_vertex_speed: float = Field(default=10.0, gt=0.0, le=1000.0, description="m/s")
@@ -136,6 +137,13 @@ class SimulationConfig(StrictModel):
     )
     health_check_interval: int = Field(
         default=4, ge=1, le=1000, description="physics steps between two cloth health checks"
+    )
+    table_height_noise: float = Field(
+        default=0.008,
+        ge=0.0,
+        le=0.1,
+        description="m, std of the table-top height the simulated robot perceives (a depth "
+        "sensor's error): a grasp may close above the cloth and miss",
     )
 
 
