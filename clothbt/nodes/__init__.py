@@ -10,19 +10,25 @@ from __future__ import annotations
 
 from clothbt.bt import BehaviorTreeFactory, TreeNode
 
+from .carry_grasped_point import CarryGraspedPoint
+from .choose_grasp import ChooseGrasp
 from .deformation_control import DeformationControl
+from .find_folded_corner import FindFoldedCorner
 from .initialize_whole_robot_system import InitializeWholeRobotSystem
 from .is_cloth_flattened import IsClothFlattened
 from .locate_feature import LocateFeature
 from .move_end_effector_and_check import MoveEndEffectorAndCheck
 from .select_grasp_feature import SelectGraspFeature
 from .stop_robot import ReleaseCloth, StopRobot
+from .survey_cloth import SurveyCloth
 from .walk_to_feature_point import WalkToFeaturePoint
+from .walk_to_standing_pose import WalkToStandingPose
 
 TASK_NODES: list[type[TreeNode]] = [
     InitializeWholeRobotSystem, WalkToFeaturePoint, MoveEndEffectorAndCheck,
     DeformationControl, IsClothFlattened, LocateFeature, SelectGraspFeature, ReleaseCloth,
-    StopRobot,
+    StopRobot, SurveyCloth, FindFoldedCorner, ChooseGrasp, WalkToStandingPose,
+    CarryGraspedPoint,
 ]  # fmt: skip
 
 
@@ -33,7 +39,8 @@ def register_task_nodes(factory: BehaviorTreeFactory) -> None:
 
 
 __all__ = [
-    "TASK_NODES", "DeformationControl", "InitializeWholeRobotSystem", "IsClothFlattened",
-    "LocateFeature", "MoveEndEffectorAndCheck", "ReleaseCloth", "SelectGraspFeature",
-    "StopRobot", "WalkToFeaturePoint", "register_task_nodes",
+    "TASK_NODES", "CarryGraspedPoint", "ChooseGrasp", "DeformationControl", "FindFoldedCorner",
+    "InitializeWholeRobotSystem", "IsClothFlattened", "LocateFeature", "MoveEndEffectorAndCheck",
+    "ReleaseCloth", "SelectGraspFeature", "StopRobot", "SurveyCloth", "WalkToFeaturePoint",
+    "WalkToStandingPose", "register_task_nodes",
 ]  # fmt: skip

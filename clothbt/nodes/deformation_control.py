@@ -23,9 +23,11 @@ STACKED_TOLERANCE_HELP = (
 class DeformationControl(TaskNode, StatefulActionNode):
     """The paper's deformation controller on the grasped cloth: the end-effector velocity
     u = J^+ K (y* - y) through a Broyden-updated deformation Jacobian J (identity per
-    feature at start, or a diminishing-rigidity prior with `rigidity_length`), realised by
-    the arm through the IK QP. With `cbf` a control-barrier filter keeps every controlled
-    feature on the table top.
+    feature at start, a diminishing-rigidity prior with `rigidity_length`, or the follow
+    weights `prior` of a grasp chosen anywhere on the cloth), realised by the arm through the
+    IK QP. With `cbf` a control-barrier filter keeps every controlled feature on the table
+    top. With `reach_limit` the tcp stays within the arm's reach and over the table top: a
+    grasp away from the features may drag them only as far as the arm reaches.
 
     y stacks the xy of `features`. J is updated from the measured displacements once the
     gripper has moved `min_step` since the last update (smaller steps are noise). A feature
@@ -33,8 +35,11 @@ class DeformationControl(TaskNode, StatefulActionNode):
     memory: the held one moves with the gripper, another from its last sighting through J;
     a frame in which one cannot be known holds the gripper still.
 
-    SUCCESS when every controlled feature is within `tolerance` of its target, or when the
-    error stops decreasing below `stacked_tolerance` (converged). FAILURE after `timeout` s,
+    SUCCESS when every controlled feature is within `tolerance` of its target, with
+    `stop_when_spread` when every feature of the scene is within its tolerance (less
+    `spread_margin`: the cloth is spread, stop at once),
+    when the error stops decreasing below `stacked_tolerance` (converged), or when the
+    command has been held at the reach limit for `limit_hold` s. FAILURE after `timeout` s,
     on stagnation (the stacked error improved by less than `min_progress` over
     `stagnation_window` s: a local minimum), when the gripper no longer holds the cloth, or
     when a controlled feature stays unknown for `blind_timeout` s.
@@ -60,7 +65,25 @@ class DeformationControl(TaskNode, StatefulActionNode):
                 "m; > 0 starts J from the diminishing-rigidity prior exp(-distance/length) "
                 "(0: from the identity, as the paper)",
             ),
+            InputPort(
+                "prior",
+                list[float],
+                [],
+                "follow weight of each controlled feature: J starts from w_i I per feature "
+                "(empty: see rigidity_length)",
+            ),
             InputPort("tolerance", float, 0.0, "m per feature; 0: the scene's tolerance"),
+            InputPort(
+                "stop_when_spread",
+                bool,
+                False,
+                "end the control as soon as every feature of the scene is within the "
+                "scene's tolerance less `spread_margin`",
+            ),
+            InputPort("spread_margin", float, 0.003, "m inside the tolerance (camera noise)"),
+            InputPort("reach_limit", bool, False, "keep the tcp in reach and over the table"),
+            InputPort("reach_margin", float, 0.03, "m inside the reach the tcp keeps"),
+            InputPort("limit_hold", float, 1.5, "s held at the reach limit before SUCCESS"),
             InputPort("stacked_tolerance", float, 0.0, STACKED_TOLERANCE_HELP),
             InputPort("timeout", float, 60.0, "s"),
             InputPort("max_speed", float, 0.05, "m/s, end-effector speed bound"),
@@ -108,6 +131,15 @@ class DeformationControl(TaskNode, StatefulActionNode):
         else:
             self._controller = DeformationController(self._jacobian, gain, speed)
         self._tolerance = self.get_input("tolerance") or task.scene.tolerance
+        self._spread_tolerance = (
+            task.scene.tolerance - self.get_input("spread_margin")
+            if self.get_input("stop_when_spread")
+            else 0.0
+        )
+        self._reach_xy = self._reach_radius() if self.get_input("reach_limit") else None
+        self._arm_base_xy = task.arm_base_position()[:2]
+        self._limit_hold = self.get_input("limit_hold")
+        self._blocked_since: float | None = None
         self._stacked_tolerance = self.get_input("stacked_tolerance")
         self._hold_z = max(tcp[2], task.table_height) + self.get_input("lift")
         # Features seen before now moved only from here on (the cloth was not held).
@@ -173,19 +205,78 @@ class DeformationControl(TaskNode, StatefulActionNode):
         self._last_error = stacked
         if float(errors.max()) <= self._tolerance:
             return self._finish(NodeStatus.SUCCESS, f"features within {self._tolerance} m")
+        if self._spread_tolerance > 0.0 and self._cloth_spread(frame_errors=errors):
+            return self._finish(NodeStatus.SUCCESS, "every feature of the scene within "
+                                f"{self._spread_tolerance} m: the cloth is spread")  # fmt: skip
         if self._stagnation.update(now, stacked):
             if stacked <= self._stacked_tolerance:
                 return self._finish(NodeStatus.SUCCESS, "converged below the stacked tolerance")
             return self._finish(NodeStatus.FAILURE, "stagnated (local minimum)")
         self._jacobian.observe(tcp[:2], y)
         u = self._controller.command(y, self._y_star)
+        if self._reach_xy is not None:
+            u, blocked = self._within_reach(u, tcp)
+            if not blocked:
+                self._blocked_since = None
+            elif self._blocked_since is None:
+                self._blocked_since = now
+            elif now - self._blocked_since >= self._limit_hold:
+                return self._finish(NodeStatus.SUCCESS, "held at the limit of the arm's reach")
         self._motion.move_with(np.array([u[0], u[1], 2.0 * (self._hold_z - tcp[2])]))
         return NodeStatus.RUNNING
 
+    def _reach_radius(self) -> float:
+        """m, the horizontal radius around the arm base the tcp keeps within."""
+        task = self.task
+        drop = float(task.arm_base_position()[2]) - task.table_height
+        reach = float(np.sqrt(max(task.reach**2 - drop**2, 0.0)))
+        return reach - self.get_input("reach_margin")
+
+    def _within_reach(self, u: np.ndarray, tcp: np.ndarray) -> tuple[np.ndarray, bool]:
+        """The command without its components out of the reach disc or off the table top
+        (2 cm inside its edges), and whether it was mostly blocked (< 30 % left)."""
+        u = np.array(u, float)
+        before = float(np.linalg.norm(u))
+        offset = tcp[:2] - self._arm_base_xy
+        distance = float(np.linalg.norm(offset))
+        if distance >= self._reach_xy and distance > 1e-9:
+            outward = offset / distance
+            u -= max(float(u @ outward), 0.0) * outward
+        table = self.task.table
+        local = table.points_in_table(tcp[:2])
+        edge = table.half_size_xy - 0.02
+        along = u @ table.rotation_table_to_world  # in the table frame
+        for axis in range(2):
+            if abs(local[axis]) >= edge[axis] and along[axis] * np.sign(local[axis]) > 0.0:
+                along[axis] = 0.0
+        u = table.rotation_table_to_world @ along
+        return u, before > 1e-6 and float(np.linalg.norm(u)) < 0.3 * before
+
+    def _cloth_spread(self, frame_errors: np.ndarray) -> bool:
+        """Every scene feature within the spread tolerance: the controlled ones as measured or
+        predicted now, the others as last seen (not held, they moved little meanwhile)."""
+        if float(frame_errors.max()) > self._spread_tolerance:
+            return False
+        task = self.task
+        for fid in task.feature_ids():
+            if fid in self._ids:
+                continue
+            seen = task.memory.last_seen(fid)
+            if seen is None:
+                return False
+            if float(np.linalg.norm(seen.xy - task.targets[fid])) > self._spread_tolerance:
+                return False
+        return True
+
     def _initial_jacobian(self, tcp: np.ndarray) -> np.ndarray | None:
-        """None (the identity) unless a rigidity length is set; then the prior from where
-        the features are now (the held one at the gripper, a hidden one where it was last
-        seen, or at its target if never)."""
+        """The follow weights' prior if given; else None (the identity) unless a rigidity
+        length is set; then the prior from where the features are now (the held one at the
+        gripper, a hidden one where it was last seen, or at its target if never)."""
+        prior = self.get_input("prior")
+        if prior:
+            if len(prior) != len(self._ids):
+                raise ValueError(f"prior has {len(prior)} weights for {len(self._ids)} features")
+            return np.kron(np.asarray(prior, float)[:, None], np.eye(2))
         length = self.get_input("rigidity_length")
         if length <= 0.0:
             return None

@@ -10,18 +10,20 @@ class IsClothFlattened(TaskNode, ConditionNode):
     """SUCCESS when every scene feature is visible and within `tolerance` (xy) of its target.
 
     A feature that is not visible cannot be confirmed: the cloth is not flattened then.
-    `tolerance` defaults to the scene's.
+    `tolerance` defaults to the scene's; `margin` is kept inside it (the camera's noise: a
+    feature measured within the tolerance less the margin is within it in truth).
     """
 
     @classmethod
     def provided_ports(cls) -> list[PortInfo]:
         return [
             InputPort("tolerance", float, 0.0, "m; 0 means the scene's tolerance"),
+            InputPort("margin", float, 0.0, "m kept inside the tolerance"),
         ]
 
     def tick(self) -> NodeStatus:
         task = self.task
-        tolerance = self.get_input("tolerance") or task.scene.tolerance
+        tolerance = (self.get_input("tolerance") or task.scene.tolerance) - self.get_input("margin")
         errors = task.feature_errors(task.observe())
         if len(errors) < len(task.targets):
             return NodeStatus.FAILURE

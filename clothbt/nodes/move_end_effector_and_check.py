@@ -19,6 +19,9 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
     within `check_period`, that the feature moved with the gripper (at least
     `follow_ratio` of the gripper's motion).
 
+    With `by_contact` (a grasp away from every feature, where none would follow closely
+    enough to tell), the check is the gripper's own contact sensing after the test move.
+
     The table height is the robot's perception of it (`TaskContext.table_height_sensor`: in
     simulation with the scene's `simulation.table_height_noise`), so a grasp can close above
     the cloth and miss. On a miss the gripper opens, a uniformly distributed vertical offset
@@ -43,6 +46,12 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
             InputPort("check_distance", float, 0.03, "m moved horizontally to test the grasp"),
             InputPort("check_period", float, 1.5, "s allowed for the test move"),
             InputPort("follow_ratio", float, 0.5, "feature motion / gripper motion to pass"),
+            InputPort(
+                "by_contact",
+                bool,
+                False,
+                "check by the gripper's contact sensing, not a feature's motion",
+            ),
             InputPort("speed", float, 0.08, "m/s, tcp speed"),
             InputPort("timeout", float, 20.0, "s allowed for one attempt"),
         ]
@@ -100,6 +109,14 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
 
     def _start_check(self, now: float) -> NodeStatus:
         task = self.task
+        if self.get_input("by_contact"):
+            self._feature = -1
+            self._feature_start = None
+            self._tcp_start = self._motion.tcp_position()
+            self._check_goal = self._tcp_start + np.array([0.0, 0.0, MIN_CHECK_DISTANCE])
+            self._check_deadline = now + self.get_input("check_period")
+            self._phase = _CHECK
+            return NodeStatus.RUNNING
         frame = task.observe()
         fid = self._feature if self._feature >= 0 else nearest_visible_feature(frame, self._grasp)
         if fid is None:
@@ -126,6 +143,12 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
         if not arrived and now < self._check_deadline:
             return NodeStatus.RUNNING
         self._motion.stop()
+        if self._feature < 0:  # by contact: the fingers closed on cloth, and hold it raised
+            if task.gripper.is_grasping():
+                task.log.grasp_successes += 1
+                task.log.event(now, "grasp: the gripper reports contact")
+                return NodeStatus.SUCCESS
+            return self._missed("the gripper reports no contact")
         frame = task.observe()
         index = int(np.flatnonzero(frame.ids == self._feature)[0])
         if not frame.visible[index] or self._feature_start is None:

@@ -15,6 +15,9 @@ Context: `TaskContext` (adapters, configuration, control models, `TaskLog`, and 
 Task-level code the cloth nodes share: `TcpMotion` (the tcp through the IK), `SurveyPose`
 (arm out of the camera's view), `plan_walk` / `choose_regrasp` / `nearest_visible_feature`
 (which feature next, and where to stand), raising `NothingToFix`; `scene_targets`.
+Grasping anywhere on the cloth: `choose_grasp` (where to stand and grasp next, pull-to-reach
+included), `choose_unfold` (a folded corner to lay back), `cloth_state`, and the run's
+`SpreadingMemory` (`TaskContext.spreading`: standing stops, the grasps and what they did).
 `clothbt.testing.fake_task_context()` builds a complete TaskContext of fakes for tests.
 """
 
@@ -33,26 +36,34 @@ from ._errors import NothingToFix, TaskError
 from ._log import TaskLog
 from ._memory import FeatureMemory, HeldFeature, Sighting
 from ._node import NoRobotError, TaskNode
+from ._spreading import GraspAction, UnfoldAction, choose_grasp, choose_unfold, cloth_state
+from ._spreading_memory import SpreadingMemory
 from ._survey import SurveyPose
 from ._targets import scene_targets
 from ._tcp_motion import TcpMotion
 
 __all__ = [
     "FeatureMemory",
+    "GraspAction",
     "GraspChoice",
     "HeldFeature",
     "NoRobotError",
     "NothingToFix",
     "Sighting",
+    "SpreadingMemory",
     "SurveyPose",
     "TaskContext",
     "TaskError",
     "TaskLog",
     "TaskNode",
     "TcpMotion",
+    "UnfoldAction",
     "WalkPlan",
     "base_mpc",
+    "choose_grasp",
     "choose_regrasp",
+    "choose_unfold",
+    "cloth_state",
     "nearest_visible_feature",
     "plan_walk",
     "scene_targets",

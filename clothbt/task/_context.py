@@ -13,6 +13,7 @@ import numpy as np
 
 from ._log import TaskLog
 from ._memory import FeatureMemory
+from ._spreading_memory import SpreadingMemory
 
 if TYPE_CHECKING:
     from ..adapters import (
@@ -43,7 +44,8 @@ class TaskContext:
     reach: m, tcp distance from the arm base that the nodes plan with.
     control_period: s between ticks: commands are held that long.
     log: what the run summary reports; memory: where each feature was last seen, which one
-      the gripper holds.
+      the gripper holds; spreading: what the grasp-anywhere decisions keep (standing stops,
+      the grasps made and what they achieved).
     """
 
     base: MobileBase
@@ -65,6 +67,7 @@ class TaskContext:
     control_period: float = 1.0 / 30.0
     log: TaskLog = field(default_factory=TaskLog)
     memory: FeatureMemory = field(default_factory=FeatureMemory)
+    spreading: SpreadingMemory = field(default_factory=SpreadingMemory)
 
     # -- features -------------------------------------------------------------------------
     def observe(self) -> FeatureFrame:

@@ -8,6 +8,8 @@ import numpy as np
 
 from clothbt.adapters._protocols import FeatureFrame
 
+from ._grasp import turned_over_vertices
+
 if TYPE_CHECKING:
     from ._world import SimWorld
 
@@ -17,6 +19,8 @@ class GroundTruthFeatureSensor:
 
     noise_std: m, standard deviation of Gaussian noise added to x, y and z.
     dropout: probability that a feature is reported not visible (xyz NaN) in a frame.
+    A feature on a part of the cloth turned over (a folded corner: its marker faces down) is
+    not visible, as the camera would not see it.
     rate_hz: measurement rate (the paper's camera: 30 Hz); between measurements the
       last frame is returned. None measures on every call.
     seed: noise and dropout draws; None uses the world's seed. Same seed, same frames.
@@ -43,6 +47,7 @@ class GroundTruthFeatureSensor:
         self._period = None if rate_hz is None else 1.0 / rate_hz
         self._rng = np.random.default_rng(world.seed if seed is None else seed)
         self._last: FeatureFrame | None = None
+        self._feature_vertices: np.ndarray | None = None
 
     def features(self) -> FeatureFrame:
         now = self._world.time
@@ -55,11 +60,26 @@ class GroundTruthFeatureSensor:
         xyz = self._world.feature_positions()
         if self._noise_std > 0.0:
             xyz = xyz + self._rng.normal(0.0, self._noise_std, size=xyz.shape)
-        visible = np.ones(len(xyz), dtype=bool)
+        visible = ~self._face_down()
         if self._dropout > 0.0:
-            visible = self._rng.random(len(xyz)) >= self._dropout
-            xyz = np.where(visible[:, None], xyz, np.nan)
+            visible &= self._rng.random(len(xyz)) >= self._dropout
+        xyz = np.where(visible[:, None], xyz, np.nan)
         self._last = FeatureFrame(
             ids=self._world.feature_ids, xyz=xyz, visible=visible, timestamp=now
         )
         return self._last
+
+    def _face_down(self) -> np.ndarray:
+        """(k,) bool: features whose nearest cloth vertex lies on a turned-over part."""
+        if self._feature_vertices is None:
+            grid = self._world.cloth_grid
+            scene = self._world.scene_config
+            nearest = []
+            for feature in scene.features:
+                vertices, weights = grid.bilinear(feature.uv)
+                nearest.append(int(vertices[int(np.argmax(weights))]))
+            self._feature_vertices = np.array(nearest, dtype=int)
+        turned = turned_over_vertices(
+            self._world.cloth_vertices(), self._world.cloth_grid.triangles
+        )
+        return turned[self._feature_vertices]

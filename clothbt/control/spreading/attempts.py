@@ -73,7 +73,7 @@ class GraspHistory:
         progress on a cloth that has not changed since."""
         point = np.asarray(grasp_xy, dtype=float)
         for attempt in self.attempts:
-            if attempt.progressed(self.progress) is not False:
+            if attempt.kind != "spread" or attempt.progressed(self.progress) is not False:
                 continue
             unchanged = cost_now > (1.0 - self.progress) * attempt.cost_before
             if unchanged and float(np.linalg.norm(point - attempt.grasp_xy)) < self.radius:
@@ -81,8 +81,9 @@ class GraspHistory:
         return False
 
     def stuck(self) -> bool:
-        """The last `patience` judged attempts together made no progress."""
-        judged = [a for a in self.attempts if a.cost_after is not None]
+        """The last `patience` judged spreading attempts together made no progress (passes
+        at a fold are counted apart: see `unfold_attempts`)."""
+        judged = [a for a in self.attempts if a.cost_after is not None and a.kind == "spread"]
         if len(judged) < self.patience:
             return False
         window = judged[-self.patience :]

@@ -1,0 +1,65 @@
+"""CarryGraspedPoint: carry the grasped cloth point to a place, lifted on the way."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from clothbt.bt import InputPort, NodeStatus, PortInfo, StatefulActionNode
+from clothbt.task import TaskNode, TcpMotion
+
+WAYPOINTS = 16  # along the arc
+
+
+class CarryGraspedPoint(TaskNode, StatefulActionNode):
+    """Move the tcp (holding the cloth) along an arc to `place_point`: straight in xy,
+    rising to `lift` m half way and back down, at `speed`. Laying a folded flap back: the
+    grasped point goes over the fold line to its mirror image and the flap turns over about
+    the line; with a small lift, a drag along the table. SUCCESS on arrival; FAILURE when
+    the gripper loses the cloth or after `timeout` s."""
+
+    @classmethod
+    def provided_ports(cls) -> list[PortInfo]:
+        return [
+            InputPort("place_point", list[float], description="x;y;z (m, world)"),
+            InputPort("lift", float, 0.05, "m, height of the arc above the straight line"),
+            InputPort("speed", float, 0.06, "m/s, tcp speed along the arc"),
+            InputPort("timeout", float, 30.0, "s"),
+        ]
+
+    def on_start(self) -> NodeStatus:
+        self._motion = TcpMotion(self.task)
+        start = self._motion.tcp_position()
+        place = np.asarray(self.get_input("place_point"), float)
+        if place.shape != (3,):
+            raise ValueError(f"place_point must be x;y;z, got {place.tolist()}")
+        place[2] = max(float(place[2]), float(start[2]))  # never pressed into the table
+        lift = self.get_input("lift")
+        self._path = [
+            start + (place - start) * s + np.array([0.0, 0.0, lift * math.sin(math.pi * s)])
+            for s in np.linspace(0.0, 1.0, WAYPOINTS + 1)[1:]
+        ]
+        self._speed = self.get_input("speed")
+        self._deadline = self.clock.now() + self.get_input("timeout")
+        return NodeStatus.RUNNING
+
+    def on_running(self) -> NodeStatus:
+        task = self.task
+        if not task.gripper.is_grasping():
+            self._motion.stop()
+            task.log.event(self.clock.now(), "carry: the gripper lost the cloth")
+            return NodeStatus.FAILURE
+        if self.clock.now() > self._deadline:
+            self._motion.stop()
+            task.log.event(self.clock.now(), "carry: timed out")
+            return NodeStatus.FAILURE
+        last = len(self._path) == 1
+        if self._motion.move_towards(self._path[0], self._speed, 0.004 if last else 0.015):
+            self._path.pop(0)
+            if not self._path:
+                return NodeStatus.SUCCESS
+        return NodeStatus.RUNNING
+
+    def on_halted(self) -> None:
+        self.task.arm.stop()

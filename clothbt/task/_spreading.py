@@ -1,0 +1,203 @@
+"""Spreading any cloth the robot sees: the task-level decisions of the grasp-anywhere nodes.
+
+What the cloth looks like now (`cloth_state`: the features seen with the arm out of view,
+the perceived region), where the robot can stand (`SpreadingMemory.stops`, built once), the
+next grasp (`choose_grasp`: anywhere on the perceived cloth, ranked by the follow model;
+pull-to-reach included) and a folded corner to lay back first (`choose_unfold`). Each
+decision first judges the previous attempt (`clothbt.control.spreading.GraspHistory`), so
+that a grasp that achieved nothing is not repeated and the run gives up when several in a
+row achieved nothing. The pure geometry is `clothbt.control.spreading`'s.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ._context import TaskContext
+from ._errors import NothingToFix
+
+if TYPE_CHECKING:  # the control layer loads on first use: importing clothbt.task stays light
+    from ..adapters import ClothObservation, FeatureFrame
+    from ..control.spreading import ClothState, FoldPlan, GraspPlan, StandingStop
+
+MAX_UNFOLD_PASSES = 5  # per hidden feature: a fold laid back in part is smaller each pass
+MIN_FLAP_GRASP = 0.04  # m from the fold line: nearer, a pass lays back too little
+
+
+@dataclass(frozen=True)
+class GraspAction:
+    """A grasp to make: the plan, and how to check the grasp (`check_feature` must follow
+    the gripper by `follow_ratio` of its motion; -1: trust the gripper's contact sensing)."""
+
+    plan: GraspPlan
+    check_feature: int
+    follow_ratio: float
+
+
+@dataclass(frozen=True)
+class UnfoldAction:
+    """A pass at a folded corner: grasp at `grasp_xy` (m) from `stop` and carry the point to
+    `place_xy`, `lift` m high on the way. `pull`: a drag of the cloth under the fold towards
+    the stop (the flap lies beyond reach), else the flap itself is laid back."""
+
+    fold: FoldPlan
+    stop: StandingStop
+    grasp_xy: np.ndarray
+    place_xy: np.ndarray
+    lift: float
+    pull: bool
+
+
+def feature_rest_xy(task: TaskContext, feature_ids: tuple[int, ...]) -> np.ndarray:
+    """(k, 2) m, each feature on the spread cloth in the cloth frame (centre origin)."""
+    size = np.asarray(task.scene.cloth.size, float)
+    uv = {f.id: np.asarray(f.uv, float) for f in task.scene.features}
+    return np.array([(uv[f] - 0.5) * size for f in feature_ids])
+
+
+def cloth_state(task: TaskContext, frame: FeatureFrame, cloth: ClothObservation) -> ClothState:
+    """The cloth as seen in `frame` (taken with the arm out of view: a feature not seen is
+    unknown, folded under or off the table) and the perceived region `cloth`."""
+    from ..control.spreading import ClothState
+
+    ids = tuple(task.feature_ids())
+    xy = np.full((len(ids), 2), np.nan)
+    for row, fid in enumerate(ids):
+        index = int(np.flatnonzero(frame.ids == fid)[0])
+        if frame.visible[index]:
+            xy[row] = frame.xyz[index, :2]
+    targets = np.array([task.targets[f] for f in ids])
+    return ClothState(ids, xy, targets, cloth.outline_xy, float(task.scene.tolerance))
+
+
+def judge_last_attempt(task: TaskContext, state: ClothState) -> None:
+    """Record what the previous grasp achieved (the cost now; features now hidden)."""
+    from ..control.spreading import task_cost
+
+    memory = task.spreading
+    aim = memory.settings.aim * state.tolerance
+    memory.history.judge(task_cost(state.errors()[state.known], aim), int((~state.known).sum()))
+
+
+def choose_grasp(task: TaskContext, frame: FeatureFrame, cloth: ClothObservation) -> GraspAction:
+    """The next grasp anywhere on the cloth, from the stop that serves it best (see
+    `clothbt.control.spreading.plan_grasp`), recorded as the pending attempt. Raises
+    NothingToFix saying why when there is none, or when the last grasps made no progress."""
+    from ..control.spreading import Attempt, plan_grasp, task_cost, walking_distance
+
+    memory = task.spreading
+    state = cloth_state(task, frame, cloth)
+    judge_last_attempt(task, state)
+    history = memory.history
+    aim = memory.settings.aim * state.tolerance
+    cost = task_cost(state.errors()[state.known], aim)
+    if history.stuck():
+        raise NothingToFix(
+            f"the last {history.patience} grasps made no progress (task cost "
+            f"{history.attempts[-history.patience].cost_before:.4f} -> {cost:.4f} m^2)"
+        )
+    x, y, _ = task.base.pose()
+    decision = plan_grasp(
+        state, memory.stops(task), task.table, current_xy=np.array([x, y]),
+        walking_distance=lambda a, b: walking_distance(task.keep_out, a, b),
+        model=memory.model, settings=memory.settings,
+        blocked=lambda xy: history.blocked(xy, cost),
+    )  # fmt: skip
+    plan = decision.plan
+    if plan is None:
+        raise NothingToFix(decision.reason)
+    history.start(Attempt(plan.grasp_xy.copy(), plan.stop.xy, cost,
+                          hidden_before=int((~state.known).sum())))  # fmt: skip
+    return GraspAction(plan, *_grasp_check(state, plan))
+
+
+def _grasp_check(state: ClothState, plan: GraspPlan) -> tuple[int, float]:
+    """The feature that shows the grasp holds (the one grasped, or one within 8 cm, which
+    follows closely) and its follow ratio; (-1, 0) for a grasp away from every feature."""
+    if plan.at_feature is not None:
+        return plan.at_feature, 0.5
+    distance = np.linalg.norm(state.feature_xy - plan.grasp_xy, axis=1)
+    distance[~state.known] = np.inf
+    nearest = int(np.argmin(distance))
+    if distance[nearest] < 0.08:
+        return int(state.feature_ids[nearest]), 0.4
+    return -1, 0.0
+
+
+def choose_unfold(
+    task: TaskContext, frame: FeatureFrame, cloth: ClothObservation
+) -> UnfoldAction | None:
+    """A pass at a folded-over corner (see `clothbt.control.spreading.find_fold`), or None
+    when nothing looks folded, or the fold cannot be handled (told once as an event): passes
+    used up, or neither the flap nor a pull bringing it nearer is in reach."""
+    from ..control.spreading import Attempt, find_fold, task_cost
+
+    memory = task.spreading
+    state = cloth_state(task, frame, cloth)
+    judge_last_attempt(task, state)
+    visible = state.known
+    ids = state.feature_ids
+    rest = feature_rest_xy(task, ids)
+    features = np.where(visible[:, None], state.feature_xy, 0.0)
+    fold = find_fold(ids, visible, features, rest, tuple(task.scene.cloth.size),
+                     cloth.outline_xy, cloth.area_m2)  # fmt: skip
+    if fold is None:
+        return None
+    now = task.clock.now()
+    passes = memory.unfold_passes.get(fold.feature, 0)
+    if passes >= MAX_UNFOLD_PASSES:
+        if memory.report_once(f"passes {fold.feature}"):
+            task.log.event(now, f"unfold: feature {fold.feature} still folded under after "
+                           f"{passes} passes; spreading the rest")  # fmt: skip
+        return None
+    stops = memory.stops(task)
+    action = _lay_back(fold, stops)
+    if action is None:
+        action = _pull_nearer(task, fold, stops, cloth)
+    if action is None:
+        if memory.report_once(f"reach {fold.feature}"):
+            task.log.event(now, f"unfold: the fold over feature {fold.feature} lies beyond the "
+                           "arm's reach from every standing pose; spreading the rest")  # fmt: skip
+        return None
+    memory.unfold_passes[fold.feature] = passes + 1
+    aim = memory.settings.aim * state.tolerance
+    memory.history.start(Attempt(
+        action.grasp_xy.copy(), action.stop.xy, task_cost(state.errors()[visible], aim),
+        kind="unfold", feature=fold.feature, hidden_before=int((~visible).sum()),
+    ))  # fmt: skip
+    return action
+
+
+def _lay_back(fold: FoldPlan, stops: list[StandingStop]) -> UnfoldAction | None:
+    from ..control.spreading import flap_grasp
+    from ..control.spreading.folds import lift_for
+
+    chosen = flap_grasp(fold, stops)
+    if chosen is None:
+        return None
+    stop, grasp, place = chosen
+    height = float(fold.line_distance(grasp[None])[0])
+    tip = float(fold.line_distance(fold.tip_xy[None])[0])
+    if height < min(MIN_FLAP_GRASP, 0.5 * tip):
+        return None
+    lift = lift_for(float(np.linalg.norm(place - grasp)))
+    return UnfoldAction(fold, stop, grasp, place, lift, pull=False)
+
+
+def _pull_nearer(
+    task: TaskContext, fold: FoldPlan, stops: list[StandingStop], cloth: ClothObservation
+) -> UnfoldAction | None:
+    from ..control.spreading import pull_fold_into_reach
+
+    def on_table(points: np.ndarray) -> np.ndarray:
+        return task.table.contains_xy(points, grow=-0.02)
+
+    chosen = pull_fold_into_reach(fold, stops, cloth.outline_xy, on_table,
+                                  model=task.spreading.model)  # fmt: skip
+    if chosen is None:
+        return None
+    stop, grasp, drag = chosen
+    return UnfoldAction(fold, stop, grasp, grasp + drag, lift=0.01, pull=True)

@@ -1,0 +1,71 @@
+"""What the spreading decisions remember across a run: `TaskContext.spreading`."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:  # the control layer loads on first use: importing clothbt.task stays light
+    from ..control.spreading import FollowModel, GraspHistory, PlannerSettings, StandingStop
+    from ._context import TaskContext
+
+
+@dataclass
+class SpreadingMemory:
+    """What the spreading decisions keep across a run (`TaskContext.spreading`): the
+    standing stops (built on first use), the grasp history (`GraspHistory`), the follow
+    model and the planner's settings, the unfolding passes made per hidden feature, and the
+    conditions already told as events."""
+
+    unfold_passes: dict[int, int] = field(default_factory=dict)
+    reported: set[str] = field(default_factory=set)
+    _history: GraspHistory | None = None
+    _model: FollowModel | None = None
+    _settings: PlannerSettings | None = None
+    _stops: list[StandingStop] | None = None
+
+    @property
+    def history(self) -> GraspHistory:
+        if self._history is None:
+            from ..control.spreading import GraspHistory
+
+            self._history = GraspHistory()
+        return self._history
+
+    @property
+    def model(self) -> FollowModel:
+        if self._model is None:
+            from ..control.spreading import FollowModel
+
+            self._model = FollowModel()
+        return self._model
+
+    @property
+    def settings(self) -> PlannerSettings:
+        if self._settings is None:
+            from ..control.spreading import PlannerSettings
+
+            self._settings = PlannerSettings()
+        return self._settings
+
+    def stops(self, task: TaskContext) -> list[StandingStop]:
+        """The standing stops around the task's table (the robot's arm and reach)."""
+        if self._stops is None:
+            from ..control.spreading import stops_around_table
+
+            kinematics = task.kinematics
+            home = np.asarray(task.robot.arm.home, float)
+            arm_base = kinematics.arm_base_position_in_world(
+                kinematics.configuration((0.0, 0.0, 0.0), home)
+            )
+            self._stops = stops_around_table(task.keep_out, arm_base, task.reach)
+        return self._stops
+
+    def report_once(self, key: str) -> bool:
+        """True the first time `key` is asked about: a condition is told once per run."""
+        if key in self.reported:
+            return False
+        self.reported.add(key)
+        return True
