@@ -39,10 +39,15 @@ class TaskRecord:
         return frame, measured, stacked
 
     def summary(self) -> dict[str, Any]:
-        """The summary fields both backends report: standing positions, grasps, path."""
+        """The summary fields both backends report: standing positions (every stop walked
+        to, and how many of them are distinct: more than 0.1 m or 10 degrees apart), grasps,
+        path."""
+        from ..control.spreading import distinct_positions
+
         log = self.task.log
         return {
             "standing_positions": [list(np.round(p, 4)) for p in log.standing_positions],
+            "distinct_standing_positions": distinct_positions(log.standing_positions),
             "grasp_attempts": log.grasp_attempts,
             "grasp_successes": log.grasp_successes,
             "base_path_length_m": round(self.path_length, 4),

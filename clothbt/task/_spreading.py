@@ -172,8 +172,7 @@ def choose_unfold(
 
 
 def _lay_back(fold: FoldPlan, stops: list[StandingStop]) -> UnfoldAction | None:
-    from ..control.spreading import flap_grasp
-    from ..control.spreading.folds import lift_for
+    from ..control.spreading import flap_grasp, lift_for
 
     chosen = flap_grasp(fold, stops)
     if chosen is None:

@@ -11,9 +11,24 @@ pull-to-reach included), `find_fold` (a folded-over corner and how to lay it bac
 from __future__ import annotations
 
 from .attempts import Attempt, GraspHistory, distinct_positions
-from .folds import FoldPlan, find_fold, mirror, rigid_fit
+from .folds import (
+    FoldPlan,
+    find_fold,
+    flap_grasp,
+    lift_for,
+    mirror,
+    pull_fold_into_reach,
+    rigid_fit,
+)
 from .follow import FollowModel
-from .grasp_choice import ClothState, GraspPlan, PlannerSettings, plan_grasp, task_cost
+from .grasp_choice import (
+    ClothState,
+    GraspDecision,
+    GraspPlan,
+    PlannerSettings,
+    plan_grasp,
+    task_cost,
+)
 from .polygon import contains, distance_to_boundary, sample_inside, signed_area
 from .stops import StandingStop, horizontal_reach, stops_around_table, walking_distance
 
@@ -22,6 +37,7 @@ __all__ = [
     "ClothState",
     "FoldPlan",
     "FollowModel",
+    "GraspDecision",
     "GraspHistory",
     "GraspPlan",
     "PlannerSettings",
@@ -30,9 +46,12 @@ __all__ = [
     "distance_to_boundary",
     "distinct_positions",
     "find_fold",
+    "flap_grasp",
     "horizontal_reach",
+    "lift_for",
     "mirror",
     "plan_grasp",
+    "pull_fold_into_reach",
     "rigid_fit",
     "sample_inside",
     "signed_area",

@@ -82,14 +82,25 @@ class GraspHistory:
 
     def stuck(self) -> bool:
         """The last `patience` judged spreading attempts together made no progress (passes
-        at a fold are counted apart: see `unfold_attempts`)."""
-        judged = [a for a in self.attempts if a.cost_after is not None and a.kind == "spread"]
+        at a fold are counted apart, see `unfold_attempts`; one that brought a hidden
+        feature to light starts the count afresh)."""
+        judged: list[Attempt] = []
+        for attempt in self.attempts:
+            if attempt.cost_after is None:
+                continue
+            if attempt.kind != "spread":
+                if (
+                    attempt.hidden_after is not None
+                    and attempt.hidden_after < attempt.hidden_before
+                ):
+                    judged = []  # the cloth shows more now: a new start
+                continue
+            judged.append(attempt)
         if len(judged) < self.patience:
             return False
         window = judged[-self.patience :]
-        if any(a.hidden_after is not None and a.hidden_after < a.hidden_before for a in window):
-            return False
         first, last = window[0].cost_before, window[-1].cost_after
+        assert last is not None
         return last >= (1.0 - self.progress) * first
 
     def unfold_attempts(self, feature: int) -> int:

@@ -11,13 +11,20 @@ point lies relative to the drag (benchmarks/bench_follow_model.py):
 - ahead of the grasp (the gripper pushes towards it) the cloth buckles: it decays over a
   quarter of a metre.
 
-So w(r, c) = exp(-r / L(c) - (r / R)^2 (1 + c) / 2), r the distance (m) to the grasp point
-and c the cosine of the angle between the drag direction and the direction from the grasp
-to the point; log L is interpolated linearly in c between `pull_length` (c = -1),
-`side_length` (c = 0) and `push_length` (c = 1), and `range_length` R cuts off the cloth
-that is not in tension (beside and ahead of the drag) at large distances. At the grasp point
-itself w = 1 (fixed-point contact). The defaults are a least-squares fit to those
-measurements; the deformation controller's Broyden update corrects the prior online.
+So w(r, c) = exp(-r / L(c) - f(c) (r / R)^2), r the distance (m) to the grasp point and c
+the cosine of the angle between the drag direction and the direction from the grasp to the
+point; log L is interpolated linearly in c between `pull_length` (c = -1), `side_length`
+(c = 0) and `push_length` (c = 1), and `range_length` R cuts the far cloth off, fully ahead
+of the drag (f(1) = 1), a quarter as much behind it (f(-1) = 1/4). At the grasp point
+itself w = 1 (fixed-point contact).
+
+The defaults are shorter than a fit to the spread cloth: there the cloth behind a pull is
+taut, but a deformed cloth (an end slid towards the middle, a bend) is slack between the
+grasp and a far feature, which then does not follow until the slack is taken up (measured
+in full runs: grasps at the middle of a 1.4 m cloth did not move its ends at all). A model
+that trusts the far field picks distant grasps that then stagnate; this one prefers grasps
+near the lagging features and pulls from afar only when nothing nearer is in reach. The
+deformation controller's Broyden update corrects the prior online.
 """
 
 from __future__ import annotations
@@ -32,10 +39,10 @@ class FollowModel:
     """Lengths in m (see the module docstring); `release_keep` is the fraction of a drag
     the cloth keeps once let go (the stretched cloth springs back a little)."""
 
-    pull_length: float = 3.0
-    side_length: float = 0.5
-    push_length: float = 0.55
-    range_length: float = 1.7
+    pull_length: float = 0.8
+    side_length: float = 0.45
+    push_length: float = 0.35
+    range_length: float = 0.9
     release_keep: float = 0.85
 
     def __post_init__(self) -> None:
@@ -61,7 +68,8 @@ class FollowModel:
     def weight_at(self, r: np.ndarray, c: np.ndarray) -> np.ndarray:
         """The follow weight at distance r (m) and cosine c (see the module docstring)."""
         length = np.exp(np.interp(c, [-1.0, 0.0, 1.0], self._log_lengths))
-        return np.exp(-r / length - (r / self.range_length) ** 2 * (1.0 + c) / 2.0)
+        cut = 0.25 + 0.375 * (1.0 + c)  # 1/4 behind the drag, 1 ahead of it
+        return np.exp(-r / length - cut * (r / self.range_length) ** 2)
 
     def weights_fan(
         self, points_xy: np.ndarray, grasps_xy: np.ndarray, directions_xy: np.ndarray

@@ -57,8 +57,8 @@ class PlannerSettings:
     the cloth region, at least `edge_margin` m inside the table top and `cloth_margin` m
     inside the outline, `reach_margin` m inside the arm's reach. Times (s) and speeds (m/s)
     estimate how long an action takes. `min_gain`: m^2, smaller predicted gains are not
-    worth a grasp. `control_weight`: a feature whose follow weight is at least this is
-    regulated by the deformation controller."""
+    worth a grasp (1e-5: a feature 3 mm nearer, at the end). `control_weight`: a feature
+    whose follow weight is at least this is regulated by the deformation controller."""
 
     aim: float = 0.5
     spacing: float = 0.04
@@ -70,7 +70,7 @@ class PlannerSettings:
     walk_overhead: float = 4.0
     walk_speed: float = 0.25
     drag_speed: float = 0.04
-    min_gain: float = 2e-4
+    min_gain: float = 1e-5
     control_weight: float = 0.25
     max_drag: float = 0.6
 

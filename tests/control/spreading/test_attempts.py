@@ -40,8 +40,12 @@ def test_stuck_after_patience_attempts_without_progress_unless_a_fold_was_undone
         history.judge(cost - 0.001)
     assert history.stuck()
     history.start(attempt(0.9, 0.096, kind="unfold", feature=4, hidden_before=1))
-    history.judge(0.096, hidden_now=0)  # the hidden marker came to light: progress
+    history.judge(0.096, hidden_now=0)  # the hidden marker came to light: a new start
     assert not history.stuck()
+    for k, cost in enumerate([0.100, 0.099, 0.097]):
+        history.start(attempt(0.1 * k, cost))
+        history.judge(cost - 0.001)
+    assert history.stuck()
     assert history.unfold_attempts(4) == 1 and history.unfold_attempts(3) == 0
 
 

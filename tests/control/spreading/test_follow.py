@@ -19,7 +19,7 @@ def test_cloth_behind_a_pull_follows_more_than_beside_more_than_ahead():
     grasp, drag = np.zeros(2), np.array([1.0, 0.0])
     behind, beside, ahead = [-0.5, 0.0], [0.0, 0.5], [0.5, 0.0]
     w = MODEL.weights(np.array([behind, beside, ahead]), grasp, drag)
-    cut = (0.5 / 1.5) ** 2 * np.array([0.0, 0.5, 1.0])  # none behind, all of it ahead
+    cut = (0.5 / 1.5) ** 2 * np.array([0.25, 0.625, 1.0])  # a quarter behind, all ahead
     np.testing.assert_allclose(w, np.exp(-0.5 / np.array([2.0, 0.8, 0.4]) - cut))
     assert w[0] > w[1] > w[2]
 

@@ -1,0 +1,125 @@
+"""trees/spread_any_cloth.xml on generated scenes: the issue's numbers, per difficulty and robot.
+
+    python benchmarks/bench_spread_any_cloth.py [--scenes 30] [--seed 0] [--workers 1]
+        [--features camera] [--out sweeps/spread_any_cloth] [--report-only]
+
+For each difficulty (normal, hard) it runs `clothbt sweep trees/spread_any_cloth.xml
+--random N --difficulty D --seed S --robot robots/a1_gluon.yaml --robot
+robots/husky_xarm6.yaml` into OUT/D (a sweep resumes: run it again after an interruption),
+then reads every run's summary.json and prints, per difficulty and robot:
+
+- success: the issue's criterion, by ground truth: every feature within the scene's
+  tolerance and coverage >= 0.95 (whatever the tree's status); and how often the tree
+  itself ended SUCCESS;
+- median and p90 of the simulated time (all runs), grasps per run, distinct standing
+  positions (stops more than 0.1 m or 10 degrees apart) per run;
+- the failure reasons of the rest (the "nothing more can be done" event, a timeout, or
+  the ground truth that a SUCCESS did not meet).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+TREE = ROOT / "trees" / "spread_any_cloth.xml"
+ROBOTS = (ROOT / "robots" / "a1_gluon.yaml", ROOT / "robots" / "husky_xarm6.yaml")
+DIFFICULTIES = ("normal", "hard")
+COVERAGE = 0.95
+
+
+def sweep(out: Path, difficulty: str, args: argparse.Namespace) -> None:
+    command = [
+        sys.executable, "-m", "clothbt.cli", "sweep", str(TREE), "--random", str(args.scenes),
+        "--difficulty", difficulty, "--seed", str(args.seed), "--features", args.features,
+        "--workers", str(args.workers), "--out", str(out),
+    ]  # fmt: skip
+    for robot in ROBOTS:
+        command += ["--robot", str(robot)]
+    print("$", " ".join(command[2:]).replace(str(ROOT) + "/", ""), flush=True)
+    subprocess.run(command, cwd=ROOT, check=False)
+
+
+def reason(summary: dict) -> str:
+    """Why a run did not meet the criterion, in a few words."""
+    status = summary.get("status")
+    if status == "SUCCESS":
+        return (f"tree ended SUCCESS but worst feature {summary.get('max_feature_error_m'):.3f}"
+                f" m, coverage {summary.get('coverage'):.3f}")  # fmt: skip
+    for _, message in summary.get("events", []):
+        if message.startswith("nothing more can be done"):
+            text = message.split(": ", 1)[1]
+            return text.split(" (")[0].split(" {")[0]
+    return f"{status}: {(summary.get('error') or '').splitlines()[0][:80]}"
+
+
+def succeeded(summary: dict) -> bool:
+    tolerance = summary.get("tolerance_m", 0.03)
+    worst = summary.get("max_feature_error_m")
+    coverage = summary.get("coverage")
+    if worst is None or coverage is None:
+        return False
+    return worst <= tolerance and coverage >= COVERAGE
+
+
+def report(out: Path) -> None:
+    print("| difficulty | robot | runs | success (GT) | tree SUCCESS | sim time median / p90 (s) "
+          "| grasps per run | distinct stops per run |")  # fmt: skip
+    print("|---|---|---:|---:|---:|---:|---:|---:|")
+    failures: dict[tuple[str, str], Counter] = {}
+    for difficulty in DIFFICULTIES:
+        records = []
+        results = out / difficulty / "results.jsonl"
+        if not results.is_file():
+            continue
+        for line in results.read_text().splitlines():
+            record = json.loads(line)
+            path = out / difficulty / record["run_folder"] / "summary.json"
+            summary = json.loads(path.read_text()) if path.is_file() else {"status": "ERROR"}
+            records.append((record, summary))
+        for robot in sorted({r["robot"] for r, _ in records}):
+            mine = [(r, s) for r, s in records if r["robot"] == robot]
+            ok = [succeeded(s) for _, s in mine]
+            tree_ok = [s.get("status") == "SUCCESS" for _, s in mine]
+            times = np.array([s.get("sim_time_s") or np.nan for _, s in mine], float)
+            grasps = [s.get("grasp_attempts") or 0 for _, s in mine]
+            stops = [s.get("distinct_standing_positions") or 0 for _, s in mine]
+            name = Path(robot).stem
+            print(f"| {difficulty} | {name} | {len(mine)} | {sum(ok)}/{len(mine)} "
+                  f"({100 * np.mean(ok):.0f} %) | {sum(tree_ok)}/{len(mine)} | "
+                  f"{np.nanmedian(times):.0f} / {np.nanpercentile(times, 90):.0f} | "
+                  f"{np.mean(grasps):.1f} | {np.mean(stops):.1f} |")  # fmt: skip
+            failures[(difficulty, name)] = Counter(
+                reason(s) for (r, s), good in zip(mine, ok, strict=True) if not good
+            )
+    for (difficulty, name), counts in failures.items():
+        for why, count in counts.most_common():
+            print(f"- {difficulty}, {name}: {count} x {why}")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scenes", type=int, default=30, help="generated scenes per difficulty")
+    parser.add_argument("--seed", type=int, default=0, help="first scene seed")
+    parser.add_argument("--workers", type=int, default=1)
+    parser.add_argument("--features", default="camera", choices=("camera", "ground_truth"))
+    parser.add_argument("--out", type=Path, default=ROOT / "sweeps" / "spread_any_cloth")
+    parser.add_argument("--difficulty", choices=DIFFICULTIES, action="append",
+                        help="only these (default both)")  # fmt: skip
+    parser.add_argument("--report-only", action="store_true")
+    args = parser.parse_args()
+    if not args.report_only:
+        for difficulty in args.difficulty or DIFFICULTIES:
+            sweep(args.out / difficulty, difficulty, args)
+    report(args.out)
+
+
+if __name__ == "__main__":
+    main()

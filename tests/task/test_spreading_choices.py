@@ -1,0 +1,120 @@
+"""The grasp-anywhere decisions on the complete fake context of the shipped robot: the
+next grasp (anywhere on the perceived cloth), the bookkeeping that never repeats a grasp
+that achieved nothing and gives up with the reason, and a folded corner to lay back."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import yaml
+
+from clothbt.adapters import ClothObservation
+from clothbt.task import NothingToFix, choose_grasp, choose_unfold
+from clothbt.testing import fake_task_context
+
+HEIGHT = 0.28
+SIZE = (1.0, 0.4)
+UV = {1: (0.95, 0.9), 2: (0.05, 0.9), 3: (0.05, 0.1), 4: (0.95, 0.1)}
+
+
+class Cloth:
+    """A cloth sensor reporting a fixed outline (m, world) and area (m^2)."""
+
+    def __init__(self, outline, area=None):
+        self.outline = np.asarray(outline, float)
+        x, y = self.outline[:, 0], self.outline[:, 1]
+        shoelace = 0.5 * abs(float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))))
+        self.area = shoelace if area is None else area
+
+    def cloth(self) -> ClothObservation:
+        return ClothObservation(0.0, self.outline, self.area)
+
+
+@pytest.fixture
+def scene_file(tmp_path):
+    """A 1.0 x 0.4 m cloth spread at (0, -0.1) on a 1.6 x 0.8 m table; the robot starts in
+    front of the -y side."""
+    scene = {
+        "table": {"size": [1.6, 0.8], "height": HEIGHT},
+        "cloth": {"size": list(SIZE), "resolution": [11, 5], "mass": 0.3,
+                  "pose": {"position": [0.0, -0.1]}},
+        "features": [{"id": i, "uv": list(uv), "marker": i} for i, uv in UV.items()],
+        "tolerance": 0.03,
+        "camera": {"position": [0, 0, 2], "look_at": [0, 0, HEIGHT], "fov_deg": 60,
+                   "resolution": [640, 480], "rate_hz": 30},
+        "robot_start": {"position": [0.0, -0.8], "yaw": 1.5708},
+        "safe_distance": 0.1, "max_time": 60,
+    }  # fmt: skip
+    path = tmp_path / "scene.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    return path
+
+
+def rectangle(cx, cy, sx, sy):
+    return [[cx - sx / 2, cy - sy / 2], [cx + sx / 2, cy - sy / 2],
+            [cx + sx / 2, cy + sy / 2], [cx - sx / 2, cy + sy / 2]]  # fmt: skip
+
+
+def displaced(ctx, shift):
+    """Every feature moved by `shift` (m) from its target; the outline with them."""
+    for fid, target in ctx.targets.items():
+        ctx.features.move(fid, (target[0] + shift[0], target[1] + shift[1], HEIGHT))
+    ctx.cloth = Cloth(rectangle(shift[0], -0.1 + shift[1], *SIZE))
+
+
+def test_a_grasp_on_the_cloth_within_reach_that_brings_it_back(scene_file):
+    ctx = fake_task_context(scene=scene_file)
+    displaced(ctx, (0.0, 0.12))  # slid 12 cm away from the robot
+    action = choose_grasp(ctx, ctx.observe(), ctx.cloth.cloth())
+    plan = action.plan
+    assert plan.stop.reaches(plan.grasp_xy[None], 0.04)[0]
+    assert ctx.cloth.cloth().contains(plan.grasp_xy[None])[0]
+    assert plan.drag_xy[1] < -0.05  # back towards -y
+    assert plan.predicted_cost < 0.5 * plan.cost
+    assert ctx.spreading.history.pending is not None
+
+
+def test_a_grasp_that_achieved_nothing_is_not_repeated_and_the_run_gives_up(scene_file):
+    ctx = fake_task_context(scene=scene_file)
+    displaced(ctx, (0.0, 0.12))
+    chosen = []
+    with pytest.raises(NothingToFix, match="made no progress") as stop:
+        for _ in range(10):  # the cloth never moves: every grasp achieves nothing
+            chosen.append(choose_grasp(ctx, ctx.observe(), ctx.cloth.cloth()).plan.grasp_xy)
+    assert len(chosen) == ctx.spreading.history.patience
+    for a in range(len(chosen)):
+        for b in range(a):
+            assert np.linalg.norm(chosen[a] - chosen[b]) >= ctx.spreading.history.radius
+    assert "task cost" in str(stop.value)
+
+
+def test_nothing_to_do_is_said_with_the_reason(scene_file):
+    ctx = fake_task_context(scene=scene_file)
+    ctx.cloth = Cloth(rectangle(0.0, -0.1, *SIZE))
+    with pytest.raises(NothingToFix, match="every feature is home"):
+        choose_grasp(ctx, ctx.observe(), ctx.cloth.cloth())
+
+
+def test_a_folded_corner_is_laid_back_from_a_stop_that_reaches_it(scene_file):
+    ctx = fake_task_context(scene=scene_file)
+    # the (+x, -y) corner folded over along a line 0.2 m from it along both edges
+    hx, hy, cy = SIZE[0] / 2, SIZE[1] / 2, -0.1
+    outline = [[-hx, cy - hy], [hx - 0.2, cy - hy], [hx, cy - hy + 0.2], [hx, cy + hy],
+               [-hx, cy + hy]]  # fmt: skip
+    ctx.cloth = Cloth(outline)
+    ctx.features.hide(4)
+    action = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
+    assert action is not None and action.fold.feature == 4 and not action.pull
+    assert action.stop.reaches(np.array([action.grasp_xy, action.place_xy]), 0.05).all()
+    corner = np.array([hx, cy - hy])
+    assert np.linalg.norm(action.place_xy - corner) < np.linalg.norm(action.grasp_xy - corner)
+    assert action.lift >= 0.05
+    assert ctx.spreading.unfold_passes == {4: 1}
+    # the fourth pass and on stop after the maximum
+    for _ in range(10):
+        if choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth()) is None:
+            break
+    assert any("still folded under" in m for _, m in ctx.log.events)
+    # nothing folded: no action
+    ctx.features.show(4)
+    assert choose_unfold(ctx, ctx.observe(), Cloth(rectangle(0.0, -0.1, *SIZE)).cloth()) is None
