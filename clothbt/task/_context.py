@@ -68,6 +68,7 @@ class TaskContext:
     log: TaskLog = field(default_factory=TaskLog)
     memory: FeatureMemory = field(default_factory=FeatureMemory)
     spreading: SpreadingMemory = field(default_factory=SpreadingMemory)
+    cloth: object = None  # TEMPORARY (grasp, uncommitted): perception lands `cloth: ClothSensor`
 
     # -- features -------------------------------------------------------------------------
     def observe(self) -> FeatureFrame:

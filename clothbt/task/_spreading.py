@@ -78,7 +78,7 @@ def judge_last_attempt(task: TaskContext, state: ClothState) -> None:
     from ..control.spreading import task_cost
 
     memory = task.spreading
-    aim = memory.settings.aim * state.tolerance
+    aim = memory.settings(task).aim * state.tolerance
     memory.history.judge(task_cost(state.errors()[state.known], aim), int((~state.known).sum()))
 
 
@@ -92,7 +92,7 @@ def choose_grasp(task: TaskContext, frame: FeatureFrame, cloth: ClothObservation
     state = cloth_state(task, frame, cloth)
     judge_last_attempt(task, state)
     history = memory.history
-    aim = memory.settings.aim * state.tolerance
+    aim = memory.settings(task).aim * state.tolerance
     cost = task_cost(state.errors()[state.known], aim)
     if history.stuck():
         raise NothingToFix(
@@ -103,7 +103,7 @@ def choose_grasp(task: TaskContext, frame: FeatureFrame, cloth: ClothObservation
     decision = plan_grasp(
         state, memory.stops(task), task.table, current_xy=np.array([x, y]),
         walking_distance=lambda a, b: walking_distance(task.keep_out, a, b),
-        model=memory.model, settings=memory.settings,
+        model=memory.model, settings=memory.settings(task),
         blocked=lambda xy: history.blocked(xy, cost),
     )  # fmt: skip
     plan = decision.plan
@@ -163,7 +163,7 @@ def choose_unfold(
                            "arm's reach from every standing pose; spreading the rest")  # fmt: skip
         return None
     memory.unfold_passes[fold.feature] = passes + 1
-    aim = memory.settings.aim * state.tolerance
+    aim = memory.settings(task).aim * state.tolerance
     memory.history.start(Attempt(
         action.grasp_xy.copy(), action.stop.xy, task_cost(state.errors()[visible], aim),
         kind="unfold", feature=fold.feature, hidden_before=int((~visible).sum()),

@@ -42,12 +42,12 @@ class SpreadingMemory:
             self._model = FollowModel()
         return self._model
 
-    @property
-    def settings(self) -> PlannerSettings:
+    def settings(self, task: TaskContext) -> PlannerSettings:
+        """The planner's settings, its walking times those of the task's robot base."""
         if self._settings is None:
-            from ..control.spreading import PlannerSettings
+            from ..control.spreading import planner_settings_for_base
 
-            self._settings = PlannerSettings()
+            self._settings = planner_settings_for_base(task.robot.base)
         return self._settings
 
     def stops(self, task: TaskContext) -> list[StandingStop]:

@@ -27,6 +27,7 @@ from .grasp_choice import (
     GraspPlan,
     PlannerSettings,
     plan_grasp,
+    planner_settings_for_base,
     task_cost,
 )
 from .polygon import contains, distance_to_boundary, sample_inside, signed_area
@@ -51,6 +52,7 @@ __all__ = [
     "lift_for",
     "mirror",
     "plan_grasp",
+    "planner_settings_for_base",
     "pull_fold_into_reach",
     "rigid_fit",
     "sample_inside",

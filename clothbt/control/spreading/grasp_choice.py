@@ -14,9 +14,11 @@ point whose drag brings it nearest its target (and into reach: pull-to-reach).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -73,6 +75,22 @@ class PlannerSettings:
     min_gain: float = 1e-5
     control_weight: float = 0.25
     max_drag: float = 0.6
+
+
+def planner_settings_for_base(base: Any, **overrides: Any) -> PlannerSettings:
+    """PlannerSettings whose walking times fit the robot's base (`base` duck typed as
+    `clothbt.config.BaseConfig`, via the MPC's settings): a walk runs at three quarters of
+    the MPC's cruise speed (it accelerates, slows down, rounds corners) after an overhead
+    of 3 s, plus, for a base that cannot strafe, two quarter turns at the cruise yaw rate
+    and the straight final approach."""
+    from ..mpc import mpc_settings_for_base
+
+    mpc = mpc_settings_for_base(base)
+    overhead = 3.0
+    if mpc.heading_follows_path:
+        overhead += math.pi / mpc.cruise_yaw_rate + mpc.approach_distance / mpc.cruise_speed
+    fields = {"walk_speed": 0.75 * mpc.cruise_speed, "walk_overhead": overhead, **overrides}
+    return dataclasses.replace(PlannerSettings(), **fields)
 
 
 @dataclass(frozen=True)

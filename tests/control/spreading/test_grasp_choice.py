@@ -133,3 +133,15 @@ def test_a_cloth_beyond_every_reach_is_reported_with_the_gap():
     gap = float(decision.reason.split("nearest lies ")[1].split(" m")[0])
     # arm base 1.75 m from the centre line (table edge 1.5 + 0.37 - 0.12), cloth edge at 0.1
     assert gap == pytest.approx(1.75 - 0.1 - 0.596, abs=0.05)
+
+
+def test_walking_times_fit_the_base():
+    from clothbt.config import load_robot
+    from clothbt.control.spreading import planner_settings_for_base
+
+    root = __import__("pathlib").Path(__file__).resolve().parents[3] / "robots"
+    legged = planner_settings_for_base(load_robot(root / "a1_gluon.yaml").base)
+    wheeled = planner_settings_for_base(load_robot(root / "husky_xarm6.yaml").base)
+    # the Husky cannot strafe: it turns to the path and back, and approaches straight
+    assert wheeled.walk_overhead > legged.walk_overhead + 4.0
+    assert legged.walk_speed == pytest.approx(0.75 * 0.75 * 0.4)
