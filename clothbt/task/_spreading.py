@@ -140,6 +140,9 @@ def choose_unfold(
     judge_last_attempt(task, state)
     visible = state.known
     ids = state.feature_ids
+    for fid, seen in zip(ids, visible, strict=True):
+        if seen:  # laid back (or never folded): a fold over it later starts afresh
+            memory.unfold_passes.pop(fid, None)
     rest = feature_rest_xy(task, ids)
     features = np.where(visible[:, None], state.feature_xy, 0.0)
     fold = find_fold(ids, visible, features, rest, tuple(task.scene.cloth.size),
