@@ -6,6 +6,7 @@ package stays free of PyBullet).
 
 from __future__ import annotations
 
+from ._cloth import ClothObservation, ClothSensor  # TEMPORARY (grasp)
 from ._errors import AdapterError
 from ._protocols import (
     Arm,

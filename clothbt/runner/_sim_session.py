@@ -72,6 +72,9 @@ class SimSession:
                 features=self.sensor, clock=world.clock, control_period=self.period_s,
                 seed=self.seed, rng=rng, table_height_sensor=table_height,
             )  # fmt: skip
+            from ..adapters.sim._cloth_truth_sensor import GroundTruthClothSensor  # TEMPORARY
+
+            self.task.cloth = GroundTruthClothSensor(self.world)  # TEMPORARY (grasp)
         except BaseException:
             self.world.close()
             raise
