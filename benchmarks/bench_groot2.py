@@ -5,9 +5,10 @@
 T2 is bench_bt.py's balanced depth-4 fan-out-6 tree of Sequences (1,555 nodes), ticked
 with tick_exactly_once() as bench_bt.py does, per node-tick. Rows: the bare tree; with a
 Groot2Publisher serving (no client connected: the case issue 13 bounds at +5%); with a
-Groot2 client connected (the tree is then observed); with a BtlogFileLogger. The
-configurations are measured in turns, best of --repeat each, so that the machine's other
-load spreads over all of them.
+Groot2 client connected (the tree is then observed); with a BtlogFileLogger. A second
+bare tree shows how much two identical measurements differ. The configurations are
+measured in turns, best of --repeat each, so that the machine's other load spreads over
+all of them.
 """
 
 from __future__ import annotations
@@ -80,6 +81,7 @@ def main() -> None:
     xml, nodes = t2()
     rows = [
         ("T2 bare", bare),
+        ("T2 bare, a second tree (the noise)", bare),
         ("T2 + Groot2Publisher, no client", publisher_alone),
         ("T2 + Groot2Publisher, client connected", publisher_with_client),
         ("T2 + BtlogFileLogger", btlog),

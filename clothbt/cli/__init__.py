@@ -7,7 +7,7 @@ import sys
 
 from . import nodes as _nodes  # noqa: F401  (registers the command)
 from . import plot as _plot  # noqa: F401
-from . import run as _run  # noqa: F401
+from . import run as _run
 from . import schema as _schema  # noqa: F401
 from . import validate as _validate  # noqa: F401
 from ._common import app, fail, make_factory
@@ -17,7 +17,7 @@ __all__ = ["app", "fail", "main", "make_factory"]
 
 def main() -> None:
     try:
-        app()
+        app(args=_run.with_groot_port(sys.argv[1:]))
     except KeyboardInterrupt:
         sys.exit(130)
 

@@ -33,6 +33,15 @@ DROPOUT_HELP = "Ground-truth features: probability that a marker is missed in a 
 TICK_TIMEOUT_HELP = (
     "s one tick may take before the watchdog stops the run (default 30; sim and none)."
 )
+GROOT_HELP = (
+    "Serve Groot2's monitor on PORT (default 1667; PUB on PORT+1) while the tree runs; "
+    "put it after the tree file."
+)
+GROOT_BIND_HELP = (
+    "Address the Groot2 sockets listen on (default 127.0.0.1: this machine only; "
+    "0.0.0.0: every interface, see docs/groot2.md)."
+)
+GROOT_DEFAULT_PORT = 1667  # clothbt.groot2.DEFAULT_PORT (not imported here: it loads ZeroMQ)
 DEFAULT_ROBOT = Path("robots/a1_gluon.yaml")
 DEFAULT_SCENE = Path("scenes/large_cloth.yaml")
 
@@ -68,6 +77,8 @@ def run(
         ClockKind.wall, "--clock", help="--backend none: wall (real time) or sim (no waiting)."
     ),
     tick_timeout: float = typer.Option(None, "--tick-timeout", help=TICK_TIMEOUT_HELP),
+    groot: int = typer.Option(None, "--groot", metavar="[PORT]", help=GROOT_HELP),
+    groot_bind: str = typer.Option("127.0.0.1", "--groot-bind", help=GROOT_BIND_HELP),
     plugins: list[Path] = PluginsOption,
 ) -> None:
     """Run a tree: in simulation (default), on hardware, or with no robot at all."""
@@ -78,7 +89,7 @@ def run(
         scene_file=scene, features=features.value, seed=seed, max_time_s=max_time,
         max_ticks=max_ticks, rate_hz=rate, dropout=dropout, noise_m=noise, gui=gui,
         video=video, out_dir=out, clock=clock.value, plugin_dirs=tuple(plugins or ()),
-        tick_timeout_s=tick_timeout,
+        tick_timeout_s=tick_timeout, groot_port=groot, groot_bind=groot_bind,
     )  # fmt: skip
     progress = TextProgress()
     try:
@@ -99,3 +110,13 @@ def report(outcome: RunOutcome) -> None:
         typer.echo(f"error: {outcome.error}", err=True)
     typer.echo(f"run folder: {outcome.folder}")
     raise typer.Exit(outcome.exit_code)
+
+
+def with_groot_port(args: list[str]) -> list[str]:
+    """`--groot` without a port means the default one (the parser needs a value)."""
+    out = []
+    for i, arg in enumerate(args):
+        out.append(arg)
+        if arg == "--groot" and (i + 1 == len(args) or not args[i + 1].isdigit()):
+            out.append(str(GROOT_DEFAULT_PORT))
+    return out

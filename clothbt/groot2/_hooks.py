@@ -83,6 +83,9 @@ class HookTable:
         self._wrapped: dict[int, Any] = {}  # id(node) -> the instance's own tick, or None
         self._root_task: Callable[[], None] | None = None
         self.waiting_uid: int | None = None  # the node a breakpoint holds, if any
+        # called in the ticking thread with that uid when a breakpoint starts holding the
+        # tick, and with None when it lets go
+        self.on_wait: Callable[[int | None], None] | None = None
 
     # -- requests (server thread) --------------------------------------------------------
     def _table(self, position: int) -> dict[int, Hook]:
@@ -239,12 +242,12 @@ class HookTable:
                 return _SKIPPED
             self._announce(hook.uid)
             if hook.mode == BREAKPOINT:
-                self.waiting_uid = hook.uid
+                self._waiting(hook.uid)
                 try:
                     while not hook.ready and hook.enabled:
                         hook.cond.wait(_WAIT_SLICE_S)
                 finally:
-                    self.waiting_uid = None
+                    self._waiting(None)
                 hook.ready = False
                 if not hook.enabled:
                     return _SKIPPED
@@ -253,3 +256,8 @@ class HookTable:
         if remove:
             self._forget(position, hook.uid, hook)
         return status
+
+    def _waiting(self, uid: int | None) -> None:
+        self.waiting_uid = uid
+        if self.on_wait is not None:
+            self.on_wait(uid)

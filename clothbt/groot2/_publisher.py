@@ -23,6 +23,7 @@ import logging
 import threading
 import time
 import uuid
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import zmq
@@ -161,6 +162,17 @@ class Groot2Publisher:
     def paused_at(self) -> int | None:
         """The uid of the node a breakpoint is holding the tick at, or None."""
         return self._hooks.waiting_uid
+
+    @property
+    def on_pause(self) -> Callable[[int | None], None] | None:
+        """Called in the ticking thread with the node's uid when a breakpoint starts
+        holding the tick, and with None when it lets the tick go on (the runner stops its
+        tick watchdog meanwhile)."""
+        return self._hooks.on_wait
+
+    @on_pause.setter
+    def on_pause(self, callback: Callable[[int | None], None] | None) -> None:
+        self._hooks.on_wait = callback
 
     @property
     def observing(self) -> bool:

@@ -103,6 +103,7 @@ class _Run:
         if self.max_time_s is None and scene is not None:
             self.max_time_s = float(scene.max_time)
         self.base = self._base_summary()
+        self.groot = None  # the Groot2 publisher of --groot
 
     def _base_summary(self) -> dict[str, Any]:
         request, files = self.request, self.files
@@ -135,6 +136,7 @@ class _Run:
                     self.tree_id, clock=backend.clock, services=backend.services
                 )
                 backend.start_recording(self.folder)
+                self.groot = self._serve_groot(tree)
             except RunStopped as caught:
                 stop = stops.resolve(caught)
                 self._close_quietly(backend)
@@ -160,6 +162,7 @@ class _Run:
                     summary = self._summary(result, tree, backend)
             finally:
                 with stops.deferred():
+                    self._close_quietly(self.groot)
                     self._close_quietly(backend)
             with stops.deferred():
                 self.folder.write_json("summary.json", summary)
@@ -206,6 +209,34 @@ class _Run:
         return HardwareSession(robot, scene, seed=self.seed, period_s=period,
                                max_time_s=self.max_time_s, stage=self.sink.stage)  # fmt: skip
 
+    def _serve_groot(self, tree: Tree):
+        """The Groot2 publisher of `--groot PORT`, or None (it imports ZeroMQ: only then)."""
+        request = self.request
+        if request.groot_port is None:
+            return None
+        from ..groot2 import Groot2Publisher, PublisherError
+
+        port, bind = request.groot_port, request.groot_bind
+        self.sink.stage(f"serving Groot2 on {bind}:{port} (PUB {port + 1})")
+        try:
+            return Groot2Publisher(tree, port, bind)
+        except PublisherError as exc:
+            raise RunSetupError(f"--groot {port}: {exc}") from None
+
+    def _paused(self, tree: Tree, watchdog: TickWatchdog):
+        """While a Groot2 breakpoint holds a tick, the tick watchdog does not count."""
+        paths = {node.uid: node.path for node in tree.nodes}
+
+        def paused(uid: int | None) -> None:
+            if uid is None:
+                watchdog.watch()  # the rest of the tick gets the whole --tick-timeout
+                return
+            watchdog.done()
+            self.sink.warning(f"paused by a Groot2 breakpoint at {paths.get(uid, uid)}; "
+                              "continue from Groot2")  # fmt: skip
+
+        return paused
+
     def _tick(self, tree: Tree, backend: Backend) -> LoopResult:
         request = self.request
         hardware = request.backend == "hardware"
@@ -217,6 +248,8 @@ class _Run:
                 watchdog.trip("WATCHDOG", f"the safety watchdog stopped the robot: {reason}")
 
             backend.on_trip(tripped)  # type: ignore[attr-defined]
+        if self.groot is not None:
+            self.groot.on_pause = self._paused(tree, watchdog)
         self.sink.stage(f"running {self.tree_id} ({request.backend})")
         progress = None if self.sink.silent else self._progress_hook(backend)
         with watchdog:
@@ -311,10 +344,10 @@ class _Run:
             self.folder.file("traceback.txt").write_text(traceback.format_exc(), encoding="utf-8")
 
     @staticmethod
-    def _close_quietly(backend: Backend | None) -> None:
-        if backend is not None:
+    def _close_quietly(closable: Any) -> None:
+        if closable is not None:
             with contextlib.suppress(Exception):
-                backend.close()
+                closable.close()
 
 
 def _as_setup_error(exc: BaseException, stage: str) -> RunSetupError | None:

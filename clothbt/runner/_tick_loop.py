@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from ..bt import BehaviorTreeError, NodeStatus, Tree
-from ..bt.loggers import JsonlFileLogger, SqliteLogger, TreeObserver
+from ..bt.loggers import BtlogFileLogger, JsonlFileLogger, SqliteLogger, TreeObserver
 from ._run_folder import RunFolder
 from ._stops import SIGNAL_EXIT_CODES, RunStopped, StopSignals
 from ._tick_watchdog import TickWatchdog, node_in_traceback
@@ -81,12 +81,14 @@ def tick_loop(
     """Tick `tree` every `period_s` seconds of its clock until the root completes, a hook
     or a limit stops it, a node raises, or a stop (signal, watchdog) arrives.
 
-    The transitions go to `transitions.jsonl` and `transitions.db` (SQLite) as they happen
-    and are committed before this returns, whatever happened; the tree is halted first, so
-    every RUNNING node is stopped.
+    The transitions go to `transitions.jsonl`, `transitions.db` (SQLite) and
+    `transitions.btlog` (Groot2's replay, timed by the tree's clock) as they happen and are
+    committed before this returns, whatever happened; the tree is halted first, so every
+    RUNNING node is stopped.
     """
     jsonl = JsonlFileLogger(tree, folder.file("transitions.jsonl"))
     sqlite = SqliteLogger(tree, folder.file("transitions.db"))
+    btlog = BtlogFileLogger(tree, folder.file("transitions.btlog"))
     stats = TreeObserver(tree)
     clock = tree.clock
     ticks = 0
@@ -155,7 +157,7 @@ def tick_loop(
         wall = time.perf_counter() - started
         with stops.deferred():
             stats.close()
-            for logger in (jsonl, sqlite):
+            for logger in (jsonl, sqlite, btlog):
                 with contextlib.suppress(Exception):
                     logger.close()
     statistics = {
