@@ -314,3 +314,20 @@ def test_recording_uses_the_tree_clock():
     offsets = [int.from_bytes(records[i : i + 6], "little") for i in range(0, len(records), 9)]
     assert offsets[0] == 0 and offsets[-1] % 500_000 == 0 and offsets[-1] > 0
     assert offsets == sorted(offsets)
+
+
+@pytest.mark.parametrize("conditions", ["", ' _post="n := 1"'])
+def test_the_engine_calls_the_node_instance_tick(conditions):
+    # What Groot2's hooks rely on (no engine change): execute_tick(), fast and full path
+    # alike, calls `self.tick()`, so an instance attribute `tick` replaces the class's.
+    tree = reference_tree(
+        f'<root BTCPP_format="4"><BehaviorTree ID="Main"><Inverter>'
+        f'<Step name="s" seq="S"{conditions}/></Inverter></BehaviorTree></root>'
+    )
+    step = tree.find("s")
+    step.tick = lambda: NodeStatus.FAILURE
+    assert tree.tick_exactly_once() is NodeStatus.SUCCESS, (
+        "execute_tick() no longer calls the instance's tick: Groot2 breakpoints need it"
+    )
+    del step.tick
+    assert tree.tick_exactly_once() is NodeStatus.FAILURE
