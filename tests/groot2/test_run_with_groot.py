@@ -59,6 +59,9 @@ class Recorder:
     def close(self):
         pass
 
+    def paused(self) -> bool:
+        return any("paused by a Groot2 breakpoint" in w for w in self.warnings)
+
 
 def test_every_run_folder_has_a_btlog_timed_by_the_tree_clock(tmp_path):
     outcome = run(RunRequest(tree_file=HELLO, backend="none", clock="sim", rate_hz=20,
@@ -119,9 +122,6 @@ def hold_a_breakpoint(request: RunRequest, uid_of, hold_s: float) -> tuple:
     req = context.socket(zmq.REQ)
     req.setsockopt(zmq.RCVTIMEO, 120_000)
     req.connect(f"tcp://127.0.0.1:{port}")
-    sub = context.socket(zmq.SUB)
-    sub.setsockopt(zmq.SUBSCRIBE, b"")
-    sub.connect(f"tcp://127.0.0.1:{port + 1}")
     recorder = Recorder()
     result = {}
 
@@ -141,14 +141,16 @@ def hold_a_breakpoint(request: RunRequest, uid_of, hold_s: float) -> tuple:
     try:
         xml = ask("T")[1].decode()  # answered once the publisher is up
         uid = uid_of(xml)
+        while len(recorder.ticks) < 3 and worker.is_alive():  # pause between two ticks
+            time.sleep(0.001)
         hook = {"enabled": True, "uid": uid, "mode": 0, "once": False,
                 "desired_status": "SKIPPED", "position": 0}  # fmt: skip
         ask("I", json.dumps(hook).encode())
+        # (the PUB message is tested elsewhere: a SUB connecting now may miss it)
         deadline = time.monotonic() + 300
-        while not sub.poll(100) and worker.is_alive() and time.monotonic() < deadline:
-            pass
-        assert sub.poll(0), "the breakpoint was not reached"
-        assert sub.recv_multipart()[1] == str(uid).encode()
+        while not recorder.paused() and worker.is_alive() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        assert recorder.paused(), f"the breakpoint was not reached: {result}"
         paused_at = len(recorder.ticks)
         time.sleep(hold_s)
         assert len(recorder.ticks) == paused_at  # no tick while paused
@@ -158,7 +160,6 @@ def hold_a_breakpoint(request: RunRequest, uid_of, hold_s: float) -> tuple:
     finally:
         worker.join(600)
         req.close(linger=0)
-        sub.close(linger=0)
         context.term()
     if "error" in result:
         raise result["error"]
@@ -192,7 +193,7 @@ def test_a_breakpoint_freezes_the_run_clock_and_the_tick_watchdog(tmp_path):
     tree.write_text(LOOP)
     for _ in range(5):
         request = RunRequest(tree_file=tree, backend="none", clock="sim", rate_hz=100,
-                             max_ticks=5_000, groot_port=free_port(), tick_timeout_s=0.3,
+                             max_ticks=1_000, groot_port=free_port(), tick_timeout_s=0.3,
                              out_dir=tmp_path / "run")  # fmt: skip
         try:
             outcome, recorder = hold_a_breakpoint(request, _uid_of("mark"), hold_s=1.0)
@@ -234,21 +235,16 @@ def test_ctrl_c_stops_a_run_paused_at_a_breakpoint(tmp_path):
     req = context.socket(zmq.REQ)
     req.setsockopt(zmq.RCVTIMEO, 60_000)
     req.connect(f"tcp://127.0.0.1:{port}")
-    sub = context.socket(zmq.SUB)
-    sub.setsockopt(zmq.SUBSCRIBE, b"")
-    sub.connect(f"tcp://127.0.0.1:{port + 1}")
     try:
         hook = {"enabled": True, "uid": 1, "mode": 0, "once": False,
                 "desired_status": "SKIPPED", "position": 0}  # fmt: skip
         req.send_multipart([struct.pack("<BBI", 2, ord("I"), 1), json.dumps(hook).encode()])
         req.recv_multipart()
-        assert sub.poll(60_000), "the breakpoint was not reached"
         cli.wait_for("paused by a Groot2 breakpoint at Loop/KeepRunningUntilFailure")
         cli.send(signal.SIGINT)
         code, _, stderr = cli.finish()
     finally:
         req.close(linger=0)
-        sub.close(linger=0)
         context.term()
     assert code == 130, stderr
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
