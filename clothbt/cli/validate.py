@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 
 from ..bt import BehaviorTreeError, ManualClock
-from ..runner._inputs import located
+from ..runner import located
 from ._common import PluginsOption, app, make_factory
 
 
