@@ -35,7 +35,9 @@ def test_log_matches_the_one_bt_cpp_wrote(name, tmp_path):
     theirs_xml, _, theirs = read_btlog(BTLOG_DIR / f"{name}.btlog")
     assert theirs_xml == (BTLOG_DIR / f"{name}.logged.xml").read_text()
     assert trees_of(ours_xml) == trees_of(theirs_xml)
-    assert models_of(ours_xml) == models_of(theirs_xml)
+    models = "    <TreeNodesModel>"
+    assert ours_xml[: ours_xml.index(models)] == theirs_xml[: theirs_xml.index(models)]
+    assert models_of(ours_xml) == models_of(theirs_xml)  # port descriptions are our own
     assert ours_xml.startswith('<root BTCPP_format="4">\n    <BehaviorTree ID="Main" _fullpath="">')
     assert ours_xml.endswith("</root>\n")
     assert [(uid, s) for _, uid, s in ours] == [(uid, s) for _, uid, s in theirs]
