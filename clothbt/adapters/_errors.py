@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from ..errors import ClothbtError
 
-class AdapterError(Exception):
+
+class AdapterError(ClothbtError):
     """A robot or sensor adapter failed (device lost, simulation diverged...)."""

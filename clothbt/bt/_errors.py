@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from ..errors import ClothbtError
 
-class BehaviorTreeError(Exception):
+
+class BehaviorTreeError(ClothbtError):
     """Root of every error raised by `clothbt.bt`."""
 
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ..errors import ClothbtError
+
 
 @dataclass(frozen=True)
 class ConfigProblem:
@@ -16,7 +18,7 @@ class ConfigProblem:
         return f"{self.field}: {self.message}" if self.field else self.message
 
 
-class ConfigError(Exception):
+class ConfigError(ClothbtError):
     """A robot or scene file could not be loaded.
 
     ``str()`` is the message a CLI prints (one line, a second one when there are more

@@ -14,9 +14,10 @@ from pydantic import BaseModel, ValidationError
 from ._errors import ConfigError, ConfigProblem
 from ._robot import RobotConfig
 from ._scene import SceneConfig
+from ._types import SourcedModel
 from ._yaml import read_yaml_file
 
-ModelT = TypeVar("ModelT", bound=BaseModel)
+ModelT = TypeVar("ModelT", bound=SourcedModel)
 
 
 def load_robot(path: str | Path) -> RobotConfig:

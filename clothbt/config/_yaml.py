@@ -27,7 +27,7 @@ _NUMBER = re.compile(r"^[-+]?(\.?[0-9][0-9_.]*)([eE][-+]?[0-9]+)?$")
 _SafeLoader: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
-class PlainLoader(_SafeLoader):  # type: ignore[misc, valid-type]
+class PlainLoader(_SafeLoader):
     """SafeLoader without implicit timestamps: `2024-01-01` stays the text it is."""
 
 
@@ -152,4 +152,4 @@ def _check_events(text: str) -> None:
             if event.anchor in open_anchors:
                 raise _Limit(f"{at(event)}: the alias *{event.anchor} refers to a value that "
                              "contains it (a cycle)")  # fmt: skip
-            add(anchors.get(event.anchor, 1), event)
+            add(anchors.get(str(event.anchor), 1), event)  # an alias always names one

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from ..errors import ClothbtError
 
-class ControlError(Exception):
+
+class ControlError(ClothbtError):
     """Root of every error raised by `clothbt.control`."""
 
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..errors import ClothbtError
+
 MAX_MESSAGE_CHARS = 2000  # a hostile input must not make the message itself hostile
 
 
@@ -14,7 +16,7 @@ def capped(text: str, limit: int = MAX_MESSAGE_CHARS) -> str:
     return f"{text[:limit]}... ({len(text) - limit} more characters)"
 
 
-class RunSetupError(Exception):
+class RunSetupError(ClothbtError):
     """A mistake in what the run was asked to do, found before the first tick.
 
     The message names the file, the field or line, and the fix (the CLI prints it and exits

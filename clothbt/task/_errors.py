@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from ..errors import ClothbtError
 
-class TaskError(Exception):
+
+class TaskError(ClothbtError):
     """A task-level decision could not be made (nothing to do, nothing reachable)."""
 
 

@@ -33,7 +33,8 @@ class HeldFeature:
 
     def predicted_xy(self, tcp_xy: np.ndarray) -> np.ndarray:
         """(2,) m, where the held feature is with the tcp at `tcp_xy`."""
-        return self.feature_xy + (np.asarray(tcp_xy, float) - self.tcp_xy)
+        moved: np.ndarray = self.feature_xy + (np.asarray(tcp_xy, float) - self.tcp_xy)
+        return moved
 
 
 class FeatureMemory:
@@ -105,5 +106,6 @@ class FeatureMemory:
         if pull is not None and (reference is None or seen.time < pull[0]):
             reference = pull[1]
         if reference is None:
-            return seen.xy.copy()
-        return seen.xy + np.asarray(follows, float) @ (tcp - reference)
+            return np.array(seen.xy, dtype=float)
+        predicted: np.ndarray = seen.xy + np.asarray(follows, float) @ (tcp - reference)
+        return predicted

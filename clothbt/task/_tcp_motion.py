@@ -16,7 +16,6 @@ class TcpMotion:
 
     def __init__(self, task: TaskContext):
         self.task = task
-        self.failures = 0
 
     def tcp_position(self) -> np.ndarray:
         """(3,) m, tcp in the world frame."""
@@ -31,7 +30,6 @@ class TcpMotion:
         task = self.task
         result = task.ik.solve(task.configuration(), np.asarray(velocity_in_world, float))
         if not result.ok:
-            self.failures += 1
             task.arm.stop()
             return False
         task.arm.send_joint_velocities(result.arm_joint_velocities)

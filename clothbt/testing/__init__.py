@@ -36,6 +36,7 @@ from ._fake_features import FakeFeatureSensor
 from ._fake_gripper import FakeGripper
 from ._robot_contracts import check_robot, robot_contracts
 from ._task_context import FakeTaskContext, fake_task_context
+from ._task_contracts import check_task_context, task_context_contracts
 
 __all__ = [
     "ArmContract",
@@ -61,6 +62,8 @@ __all__ = [
     "check_mobile_base",
     "check_robot",
     "check_table_height_sensor",
+    "check_task_context",
     "fake_task_context",
     "robot_contracts",
+    "task_context_contracts",
 ]

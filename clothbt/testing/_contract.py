@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from typing import Any, ClassVar, Generic, TypeVar
 
 from clothbt.adapters import AdapterError
+from clothbt.errors import ClothbtError
 
 AdapterT = TypeVar("AdapterT")
 
@@ -26,11 +27,11 @@ REFUSAL_ERRORS: tuple[type[BaseException], ...] = (ValueError, TypeError, Adapte
 TIMEOUT_ERRORS: tuple[type[BaseException], ...] = (TimeoutError, AdapterError)
 
 
-class ClauseFailed(Exception):
+class ClauseFailed(ClothbtError):
     """Raised inside a clause: the adapter broke the contract."""
 
 
-class ClauseSkipped(Exception):
+class ClauseSkipped(ClothbtError):
     """Raised inside a clause: it does not apply to this adapter or setup."""
 
 
@@ -68,7 +69,7 @@ class ContractReport:
         return "\n".join(lines)
 
 
-class ContractViolation(AssertionError):
+class ContractViolation(ClothbtError, AssertionError):
     """An adapter failed one or more clauses; the message lists each with its reason."""
 
     def __init__(self, report: ContractReport):

@@ -208,13 +208,17 @@ class MobileBaseContract(Contract[MobileBase]):
         self._ready(base)
         limits = self.limits.as_array()
         for axis, name in enumerate(("vx", "vy", "wz")):
+            command: tuple[float, float, float]
             if limits[axis] <= 0.0 and axis == 1:
                 command = (0.0, 0.3, 0.0)  # any sideways command exceeds a 0 limit
             else:
-                command = tuple(3.0 * limits[i] if i == axis else 0.0 for i in range(3))
-            refused = expect_refused_or(
-                lambda c=command: base.send_velocity(*c), f"send_velocity{command}"
-            )
+                over = [3.0 * float(limits[i]) if i == axis else 0.0 for i in range(3)]
+                command = (over[0], over[1], over[2])
+
+            def send(c: tuple[float, float, float] = command) -> None:
+                base.send_velocity(*c)
+
+            refused = expect_refused_or(send, f"send_velocity{command}")
             if refused:
                 continue
             self._drive(base, command, self.settle_s)  # reach the clamped speed

@@ -63,7 +63,7 @@ class FakeArm(FakeDevice):
 
     def joint_positions(self) -> np.ndarray:
         self._integrate(self._ask("joint_positions()"))
-        return self._q.copy()
+        return np.array(self._q, dtype=float)
 
     def send_joint_velocities(self, dq: np.ndarray) -> None:
         now = self._ask("send_joint_velocities()")

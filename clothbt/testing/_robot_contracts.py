@@ -11,7 +11,9 @@ from ._contract_features import FeatureSensorContract
 from ._contract_gripper import GripperContract
 
 
-def robot_contracts(robot: Any, adapters: Any, scene: Any = None, **options: Any) -> list[Contract]:
+def robot_contracts(
+    robot: Any, adapters: Any, scene: Any = None, **options: Any
+) -> list[Contract[Any]]:
     """Contracts for `adapters.base`, `.arm`, `.gripper` and `.features` on `adapters.clock`.
 
     robot: the RobotConfig (speed limits: `base.max_velocity`, `arm.max_joint_velocity`).

@@ -214,7 +214,7 @@ def _reach(
     """As the runner: 95 % of the reach the IK measures (cached: a search takes 0.2 s)."""
     from clothbt.control import tabletop_reach
 
-    key = (robot.model_dump_json(), tuple(base_pose), table_height)
+    key = (robot.model_dump_json(), base_pose, table_height)
     if key not in _REACH_CACHE:
         _REACH_CACHE[key] = 0.95 * tabletop_reach(
             kinematics, ik, robot.arm.home, base_pose, table_height

@@ -15,21 +15,18 @@ import clothbt.adapters as adapters
 import clothbt.config as config
 import clothbt.control as control
 import clothbt.task as task
+from clothbt.adapters import KnownTableHeight
 from clothbt.task import TaskContext
 from clothbt.testing import (
-    ArmContract,
-    BaseLimits,
-    ClockContract,
-    FakeTaskContext,
-    FeatureSensorContract,
-    GripperContract,
-    MobileBaseContract,
-    TableHeightSensorContract,
+    ContractViolation,
+    check_task_context,
     fake_task_context,
+    task_context_contracts,
 )
 
 TARGETS = {1: (0.3, 0.0), 2: (-0.3, 0.0), 3: (-0.3, -0.3), 4: (0.3, -0.3)}
 ROOT = Path(__file__).resolve().parents[2]
+CONTRACTED = ["base", "arm", "gripper", "features", "table_height_sensor", "clock"]
 
 
 def field_types() -> dict[str, typing.Any]:
@@ -42,28 +39,6 @@ def field_types() -> dict[str, typing.Any]:
 
 def is_protocol(kind: typing.Any) -> bool:
     return isinstance(kind, type) and bool(getattr(kind, "_is_protocol", False))
-
-
-def contract_for(kind: type, ctx: FakeTaskContext, name: str):
-    """The kit's contract for a Protocol field of the context (None if the kit has none)."""
-    value = lambda: getattr(ctx, name)  # noqa: E731 - the same object for every clause
-    robot = ctx.robot
-    contracts = {
-        adapters.MobileBase: lambda: MobileBaseContract(
-            value, ctx.clock, BaseLimits.from_config(robot.base.max_velocity)
-        ),
-        adapters.Arm: lambda: ArmContract(value, ctx.clock, robot.arm.max_joint_velocity),
-        adapters.Gripper: lambda: GripperContract(value, ctx.clock),
-        adapters.FeatureSensor: lambda: FeatureSensorContract(
-            value, ctx.clock, expected_ids=ctx.feature_ids()
-        ),
-        adapters.TableHeightSensor: lambda: TableHeightSensorContract(
-            value, expected_height=ctx.table_height
-        ),
-        adapters.Clock: lambda: ClockContract(value),
-    }
-    make = contracts.get(kind)
-    return None if make is None else make()
 
 
 def test_every_field_is_typed_by_a_protocol_a_dataclass_or_a_concrete_class():
@@ -88,14 +63,24 @@ def test_the_fake_sets_every_field_to_its_declared_type(name):
         assert all(isinstance(k, key_type) and isinstance(v, value_type) for k, v in value.items())
 
 
+def test_the_kit_has_a_contract_for_every_protocol_field():
+    protocols = {name for name, kind in field_types().items() if is_protocol(kind)}
+    assert protocols == set(task_context_contracts(fake_task_context(TARGETS)))
+
+
 @pytest.mark.parametrize("name", [n for n, k in field_types().items() if is_protocol(k)])
 def test_every_protocol_field_of_the_fake_passes_its_contract(name):
-    ctx = fake_task_context(TARGETS)
-    contract = contract_for(field_types()[name], ctx, name)
-    assert contract is not None, f"clothbt.testing has no contract for TaskContext.{name}"
-    report = contract.run()
+    report = task_context_contracts(fake_task_context(TARGETS))[name].run()
     assert report.passed, str(report)
     assert any(r.outcome == "passed" for r in report.results)
+
+
+def test_check_task_context_runs_them_all_and_names_a_broken_adapter():
+    assert len(check_task_context(fake_task_context(TARGETS))) == len(CONTRACTED)
+    ctx = fake_task_context(TARGETS)
+    ctx.table_height_sensor = KnownTableHeight(ctx.table_height * 1000.0)  # mm for m
+    with pytest.raises(ContractViolation, match=r"(?s)TableHeightSensor.*280.0000 m.*metres"):
+        check_task_context(ctx)
 
 
 def test_the_control_models_are_real_and_agree_with_the_fake_devices():

@@ -18,8 +18,9 @@ Relative paths in `source` are relative to the file.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
@@ -65,7 +66,8 @@ class CameraPose(_Strict):
     def rotation_world_from_camera(self) -> np.ndarray:
         if self.look_at is not None:
             return look_at_rotation(self.position, self.look_at, self.up)
-        x, y, z, w = np.asarray(self.quaternion_xyzw) / np.linalg.norm(self.quaternion_xyzw)
+        quaternion = np.asarray(self.quaternion_xyzw, dtype=float)  # the validator ensures one
+        x, y, z, w = quaternion / np.linalg.norm(quaternion)
         return np.array([
             [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
             [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
@@ -140,7 +142,7 @@ def load_camera_config(path: str | Path) -> HardwareCameraConfig:
 _SECTIONS: dict[str, type[BaseModel]] = {"intrinsics": Intrinsics, "pose": CameraPose}
 
 
-def _problem(error: dict) -> ConfigProblem:
+def _problem(error: Mapping[str, Any]) -> ConfigProblem:
     parts = [p for p in error["loc"] if p not in ("int", "str")]
     field = ""
     for part in parts:

@@ -26,7 +26,6 @@ class SimCloth:
         cloth = scene.cloth
         self._client = client
         self.grid = ClothGrid(cloth.resolution[0], cloth.resolution[1], *cloth.size)
-        self._physics = cloth.physics
         self._limits = scene.simulation
         obj_path = self.grid.write_obj(cache_dir)
         height = scene.table.height + cloth.physics.collision_margin
@@ -134,10 +133,6 @@ class SimCloth:
                 f"the gripper and pulled too far"
             )
         self._previous = x
-
-    def forget_velocity(self) -> None:
-        """The next health check starts a fresh speed estimate."""
-        self._previous = None
 
     def apply_texture(self, path: str | Path) -> None:
         try:

@@ -33,7 +33,7 @@ def uv_barycentric(
 
 
 def surface_points(
-    vertex_uv: np.ndarray, triangles: np.ndarray, uvs: Sequence[Sequence[float]]
+    vertex_uv: np.ndarray, triangles: np.ndarray, uvs: np.ndarray | Sequence[Sequence[float]]
 ) -> tuple[np.ndarray, np.ndarray]:
     """Precomputed (k, 3) indices and weights of `uvs`: positions are then
     ``(weights[..., None] * vertices[indices]).sum(axis=1)``."""

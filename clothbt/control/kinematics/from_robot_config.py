@@ -48,9 +48,9 @@ def _mount_link_in_root(base_urdf: str, root_link: str, mount_link: str) -> pin.
     except (OSError, ElementTree.ParseError) as exc:
         raise RobotDescriptionError(f"base URDF {base_urdf} could not be read: {exc}") from exc
     parent_joint = {
-        j.find("child").get("link"): j
-        for j in tree.getroot().iter("joint")
-        if j.find("child") is not None
+        child.get("link"): joint
+        for joint in tree.getroot().iter("joint")
+        if (child := joint.find("child")) is not None
     }
     transform = pin.SE3.Identity()
     link = mount_link
@@ -68,8 +68,19 @@ def _mount_link_in_root(base_urdf: str, root_link: str, mount_link: str) -> pin.
                 "on a link connected by fixed joints"
             )
         transform = _origin(joint, base_urdf) * transform
-        link = joint.find("parent").get("link")
+        parent = joint.find("parent")
+        parent_link = None if parent is None else parent.get("link")
+        if parent_link is None:
+            raise RobotDescriptionError(
+                f"joint '{joint.get('name')}' in {base_urdf} names no parent link"
+            )
+        link = parent_link
     return transform
+
+
+def _vec3(values: Any) -> tuple[float, float, float]:
+    x, y, z = (float(v) for v in values)
+    return (x, y, z)
 
 
 def description_from_robot_config(robot: Any) -> MobileManipulatorDescription:
@@ -91,8 +102,8 @@ def description_from_robot_config(robot: Any) -> MobileManipulatorDescription:
     return MobileManipulatorDescription(
         arm_urdf=Path(arm.urdf),
         arm_joint_names=tuple(arm.joints),
-        arm_mount_xyz=tuple(float(v) for v in arm_root_in_base.translation),
-        arm_mount_rpy=tuple(float(v) for v in pin.rpy.matrixToRpy(arm_root_in_base.rotation)),
+        arm_mount_xyz=_vec3(arm_root_in_base.translation),
+        arm_mount_rpy=_vec3(pin.rpy.matrixToRpy(arm_root_in_base.rotation)),
         base_height=float(base.standing_height),
         tcp_frame=TCP_FRAME_NAME,
         tcp_parent_link=arm.tcp_frame,

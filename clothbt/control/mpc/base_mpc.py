@@ -199,18 +199,18 @@ class BaseMpc:
                 else:
                     c[self._u(k - 1) + i] = -1.0
                     add(c, -limit, limit)
-        self._row_lateral = []
+        row_lateral: list[int] = []
         if s.max_lateral_speed is not None:
             for k in range(n_steps):
                 c = np.zeros(n)
                 c[self._u(k) : self._u(k) + 2] = 1.0  # pattern; (-sin, cos) of yaw_k per solve
-                self._row_lateral.append(add(c, -s.max_lateral_speed, s.max_lateral_speed))
-        self._row_keep_out = []
+                row_lateral.append(add(c, -s.max_lateral_speed, s.max_lateral_speed))
+        row_keep_out: list[int] = []
         for k in range(1, n_steps + 1):
             c = np.zeros(n)
             c[self._x(k) : self._x(k) + 2] = 1.0  # pattern; values set per solve
             c[self._slack(k)] = 1.0
-            self._row_keep_out.append(add(c, -np.inf, np.inf))
+            row_keep_out.append(add(c, -np.inf, np.inf))
         for k in range(1, n_steps + 1):
             c = np.zeros(n)
             c[self._slack(k)] = 1.0
@@ -225,8 +225,8 @@ class BaseMpc:
                 else:
                     lo, hi = (ws.x_min, ws.x_max) if i == 0 else (ws.y_min, ws.y_max)
                     add(c, lo + inset, hi - inset)
-        self._row_keep_out = np.array(self._row_keep_out)
-        self._row_lateral = np.array(self._row_lateral, dtype=np.intp)
+        self._row_keep_out = np.array(row_keep_out)
+        self._row_lateral = np.array(row_lateral, dtype=np.intp)
         self._lateral_columns = np.array([[self._u(k), self._u(k) + 1] for k in range(n_steps)])
         self._keep_out_columns = np.array(
             [[self._x(k), self._x(k) + 1] for k in range(1, n_steps + 1)]
