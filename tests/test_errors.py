@@ -12,10 +12,9 @@ import pytest
 import clothbt
 from clothbt.errors import ClothbtError
 
-# Signals that must pass through `except Exception` (like KeyboardInterrupt), and private
-# helpers that never leave their module.
-EXEMPT = {"clothbt.runner._stops.RunStopped", "clothbt.runner._stops._AsyncStop",
-          "clothbt.bt._xml._Reject"}  # fmt: skip
+# Signals that must pass through `except Exception` (like KeyboardInterrupt). Private
+# classes (`_Name`: helpers that never leave their module) are not checked.
+EXEMPT = {"clothbt.runner._stops.RunStopped"}
 
 
 def error_classes() -> dict[str, type[BaseException]]:
@@ -35,7 +34,8 @@ def test_every_clothbt_error_has_the_one_root():
     classes = error_classes()
     assert len(classes) > 20
     outside = [name for name, cls in classes.items()
-               if not issubclass(cls, ClothbtError) and name not in EXEMPT]  # fmt: skip
+               if not issubclass(cls, ClothbtError) and name not in EXEMPT
+               and not name.rpartition(".")[2].startswith("_")]  # fmt: skip
     assert outside == [], "derive these from clothbt.errors.ClothbtError"
 
 
@@ -54,8 +54,9 @@ def test_each_layer_root_is_a_clothbt_error(module, name):
 
 def test_the_root_catches_a_real_error_and_keeps_python_s_own_apart():
     from clothbt.bt import BehaviorTreeFactory
+    from clothbt.testing import ContractViolation
 
     with pytest.raises(ClothbtError, match="line"):
         BehaviorTreeFactory().create_tree_from_text('<root BTCPP_format="4"><Nope/></root>')
     assert not issubclass(ValueError, ClothbtError)
-    assert issubclass(clothbt.testing.ContractViolation, AssertionError)  # pytest shows it
+    assert issubclass(ContractViolation, AssertionError)  # pytest shows it as a failure

@@ -12,10 +12,12 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from ..errors import ClothbtError
+
 MAX_DEPTH = 256  # nlohmann has no limit; Python's stack does
 
 
-class JsonError(Exception):
+class JsonError(ClothbtError):
     """`str(exc)` is the message nlohmann would give."""
 
 

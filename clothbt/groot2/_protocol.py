@@ -11,6 +11,8 @@ from __future__ import annotations
 import os
 import struct
 
+from ..errors import ClothbtError
+
 PROTOCOL_ID = 2
 REQUEST_HEADER_SIZE = 6
 
@@ -34,7 +36,7 @@ TWO_PARTS = "must be 2 parts message"
 NODE_NOT_FOUND = "Node ID not found"
 
 
-class RequestError(Exception):
+class RequestError(ClothbtError):
     """A request BT.CPP answers with an error reply; `str()` is the message."""
 
 

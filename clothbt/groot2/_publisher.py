@@ -30,6 +30,7 @@ from zmq.utils.monitor import recv_monitor_message
 
 from ..bt import NodeStatus
 from ..bt.loggers.btlog_xml import subtree_instances, write_tree_xml
+from ..errors import ClothbtError
 from . import _json as js
 from . import _protocol as p
 from ._blackboard_dump import blackboards_dump
@@ -45,7 +46,7 @@ MAX_REQUEST_BYTES = 16 * 1024 * 1024
 _PEER_EVENTS = zmq.EVENT_ACCEPTED | zmq.EVENT_DISCONNECTED
 
 
-class PublisherError(RuntimeError):
+class PublisherError(ClothbtError, RuntimeError):
     """The publisher cannot start (port taken, bad address)."""
 
 
