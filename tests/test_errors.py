@@ -14,7 +14,7 @@ from clothbt.errors import ClothbtError
 
 # Signals that must pass through `except Exception` (like KeyboardInterrupt). Private
 # classes (`_Name`: helpers that never leave their module) are not checked.
-EXEMPT = {"clothbt.runner._stops.RunStopped"}
+EXEMPT = {"clothbt.runner._stops.RunStopped", "clothbt.sweep._isolation.RunTimedOut"}
 
 
 def error_classes() -> dict[str, type[BaseException]]:

@@ -16,12 +16,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from ..errors import ClothbtError
 from ._scene_params import drawn_parameters
 
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
 
 
-class SweepSetupError(Exception):
+class SweepSetupError(ClothbtError):
     """A mistake that stops the whole sweep before any run (the CLI exits 2)."""
 
 
