@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import shutil
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -124,9 +125,10 @@ def test_summary_counts_with_wilson_intervals(sweep):
         assert (out / name).stat().st_size > 0, name
 
 
-def test_same_numbers_one_after_another_in_this_process(sweep, tmp_path):
+def test_same_numbers_one_after_another_in_this_process(sweep, tmp_path, monkeypatch):
     """Determinism: each run's numbers do not depend on the worker count or the order."""
     out, _, args = sweep
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))  # where an unshared run goes
     tree = Path(args[1])
     runs, _ = plan_from_scene_files(
         [args[3]],
