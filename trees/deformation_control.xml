@@ -21,7 +21,7 @@
       <Script code="feature := 3"/>
       <LocateFeature feature_id="{feature}" grasp_point="{grasp}"/>
       <Fallback>
-        <SubTree ID="GraspAndRegulate" feature="{feature}" grasp="{grasp}" rigidity="0"/>
+        <SubTree ID="GraspAndRegulate" feature="{feature}" grasp="{grasp}" rigidity="0.0"/>
         <Sequence name="RegraspWhereItLags">
           <SelectGraspFeature tolerance="0.005" feature_id="{feature}" grasp_point="{grasp}"/>
           <SubTree ID="GraspAndRegulate" feature="{feature}" grasp="{grasp}" rigidity="0.2"/>

@@ -5,9 +5,13 @@ remapped to the parent's (explicitly, or all non-private keys with `_autoremap`)
 written ``@key`` always names the root blackboard's entry. Entries count their writes
 (`sequence_id`), which WasEntryUpdated / SkipUnlessUpdated / WaitValueUpdate read.
 
-Typing choice (documented deviation): an entry gets a type only from a typed port that
-points at it, never from the first value written. Strings written to a typed entry are
-converted; other values of the wrong type are an error.
+Typing: an entry gets a type from a typed port that points at it (or from a SubTree's
+numeric literal, which BT.CPP 4.10 stores as an int or a double), never from the first
+value written by a script or a node (documented deviation: Python values are dynamic).
+Strings written to a typed entry are converted; other values of the wrong type are an
+error. As in BT.CPP (xml_parsing.cpp: "the port [k] was initially created with type [int]
+and, later type [double] was used somewhere else"), two typed ports of different types on
+one entry are a load error; int and float are different types there.
 """
 
 from __future__ import annotations
@@ -22,12 +26,14 @@ _MISSING = object()
 
 
 class Entry:
-    __slots__ = ("sequence_id", "type", "value")
+    __slots__ = ("sequence_id", "type", "typed_by", "value")
 
-    def __init__(self, type_: Any = None, value: Any = _MISSING):
+    def __init__(self, type_: Any = None, value: Any = _MISSING, typed_by: str = ""):
         self.type = type_
         self.value = value
         self.sequence_id = 0 if value is _MISSING else 1
+        # What gave the entry its type (for load errors): "port 'x' of node 'N' (line 3)".
+        self.typed_by = typed_by
 
     @property
     def has_value(self) -> bool:
@@ -80,32 +86,39 @@ class Blackboard:
                 self._storage[key] = entry
         return entry
 
-    def create_entry(self, key: str, type_: Any = None) -> Entry:
-        """The entry for `key`, created where remapping says it lives; typed if `type_`."""
+    def create_entry(self, key: str, type_: Any = None, typed_by: str = "") -> Entry:
+        """The entry for `key`, created where remapping says it lives; typed if `type_`.
+
+        `typed_by` says what types it ("port 'x' of node 'N' (line 3)"), for the message
+        when a port of another type points at the entry later.
+        """
         if key[:1] == "@":
-            return self.root().create_entry(key[1:], type_)
+            return self.root().create_entry(key[1:], type_, typed_by)
         entry = self._storage.get(key)
         if entry is None:
             parent = self._parent
             external = self._remap.get(key)
             if parent is not None and external is not None:
-                entry = parent.create_entry(external, type_)
+                entry = parent.create_entry(external, type_, typed_by)
             elif parent is not None and self._autoremap and key[:1] != "_":
-                entry = parent.create_entry(key, type_)
+                entry = parent.create_entry(key, type_, typed_by)
             else:
-                entry = Entry(type_)
+                entry = Entry(type_, typed_by=typed_by)
             self._storage[key] = entry
         if type_ is not None:
             if entry.type is None:
                 entry.type = type_
+                entry.typed_by = typed_by
                 if entry.has_value and isinstance(entry.value, str):
                     entry.value = self._converted(key, entry, entry.value)
-            elif entry.type != type_ and not _compatible(entry.type, type_):
-                raise BlackboardError(
-                    f"blackboard entry '{key}' has type {type_name(entry.type)}; "
-                    f"a port of type {type_name(type_)} cannot point at it"
-                )
+            elif entry.type != type_:
+                raise BlackboardError(_conflict(key, entry, type_, typed_by))
         return entry
+
+    def set_local(self, key: str, value: Any, type_: Any = None, typed_by: str = "") -> None:
+        """Store `value` in this blackboard's own storage, never remapped (SubTree literals:
+        BT.CPP: "this must not be autoremapped")."""
+        self._storage[key] = Entry(type_, value, typed_by)
 
     def set(self, key: str, value: Any) -> None:
         entry = self.get_entry(key)
@@ -185,6 +198,18 @@ class Blackboard:
         return f"Blackboard({dict(self.items())!r})"
 
 
-def _compatible(a: Any, b: Any) -> bool:
-    numbers = (int, float)
-    return a in numbers and b in numbers
+def _conflict(key: str, entry: Entry, type_: Any, typed_by: str) -> str:
+    first = f" by {entry.typed_by}" if entry.typed_by else ""
+    later = f" {typed_by}" if typed_by else " a port"
+    message = (
+        f"blackboard entry '{key}' was typed {type_name(entry.type)}{first}, and{later} "
+        f"of type {type_name(type_)} points at it (BT.CPP rejects an entry used with two "
+        "types)"
+    )
+    numbers = {entry.type, type_}
+    if numbers == {int, float}:
+        return message + (
+            "; use one type for the entry: declare both ports float, or write a number "
+            "meant as float with a decimal point (0.0, not 0)"
+        )
+    return message + "; point these ports at different entries, or declare them the same type"

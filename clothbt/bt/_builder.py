@@ -13,7 +13,13 @@ from typing import TYPE_CHECKING, Any
 
 from ._blackboard import Blackboard
 from ._config import CONDITION_ATTRIBUTES, Conditions, InputBinding, NodeConfig, TreeContext
-from ._convert import converts_strings, make_converter, parse_bool
+from ._convert import (
+    converts_strings,
+    make_converter,
+    parse_bool,
+    subtree_literal_number,
+    type_name,
+)
 from ._errors import BehaviorTreeError, ScriptSyntaxError, TreeLoadError
 from ._manifest import NodeManifest
 from ._ports import PortDirection, PortInfo, blackboard_pointer
@@ -219,18 +225,18 @@ class TreeBuilder:
         key = blackboard_pointer(raw) if isinstance(raw, str) else None
         if key == "=":
             key = port.name
+        typed = key is not None and _types_entries(port.type)
+        if typed:
+            typed_by = f"port '{port.name}' of node '{name}' (line {element.line})"
+            config.blackboard.create_entry(key, port.type, typed_by)
         if port.direction is not PortDirection.INPUT:
             out_key = key if key is not None else (raw if isinstance(raw, str) else None)
             if out_key:
                 config.outputs[port.name] = out_key
-            if key is not None and _types_entries(port.type):
-                config.blackboard.create_entry(key, port.type)
         if port.direction is PortDirection.OUTPUT:
             return
         if key is not None:
             convert = make_converter(port.type) if converts_strings(port.type) else None
-            if _types_entries(port.type) and port.direction is PortDirection.INPUT:
-                config.blackboard.create_entry(key, port.type)
             config.inputs[port.name] = InputBinding(key, None, convert)
             return
         if port.script:
@@ -286,6 +292,11 @@ class TreeBuilder:
             k: v for k, v in element.attrib.items()
             if k not in IGNORED_ATTRIBUTES and k not in CONDITION_ATTRIBUTES and k != "_autoremap"
         }  # fmt: skip
+        try:
+            autoremap = parse_bool(element.attrib.get("_autoremap", "false"))
+        except ValueError as exc:
+            raise TreeLoadError(f"SubTree '{name}': _autoremap: {exc}",
+                                file=file, line=element.line) from None  # fmt: skip
         if model is not None:
             for port_name in remap:
                 if port_name not in model.ports:
@@ -293,25 +304,28 @@ class TreeBuilder:
                         f"SubTree '{tree_id}' has no port '{port_name}' in its TreeNodesModel"
                         + close_matches(port_name, model.ports), file=file, line=element.line,
                     )  # fmt: skip
-            for port in model.ports.values():
-                if port.name not in remap and port.has_default:
-                    remap[port.name] = port.default_as_text()
+            # BT.CPP xml_parsing.cpp: without _autoremap, a model port the XML does not set
+            # takes its default, and one without a default is mandatory.
+            for port in model.ports.values() if not autoremap else ():
+                if port.name in remap:
+                    continue
+                default = port.default_as_text()
+                if not default:  # BT.CPP: an empty default string is no default
+                    raise TreeLoadError(
+                        f"SubTree '{tree_id}': its TreeNodesModel declares the port "
+                        f"'{port.name}' without a default, and this SubTree does not set it; "
+                        f'write {port.name}="{{key}}" or a value, or give the port a default',
+                        file=file, line=element.line,
+                    )  # fmt: skip
+                remap[port.name] = default
         child_blackboard = Blackboard(parent=parent_blackboard)
-        autoremap = element.attrib.get("_autoremap", "false")
-        try:
-            child_blackboard.enable_autoremapping(parse_bool(autoremap))
-        except ValueError as exc:
-            raise TreeLoadError(f"SubTree '{name}': _autoremap: {exc}",
-                                file=file, line=element.line) from None  # fmt: skip
+        child_blackboard.enable_autoremapping(autoremap)
         for internal, value in remap.items():
             key = blackboard_pointer(value)
             if key is not None:
                 child_blackboard.add_subtree_remapping(internal, internal if key == "=" else key)
                 continue
-            port = model.ports.get(internal) if model is not None else None
-            if port is not None and port.type is not None:
-                value = self._literal(value, port, name, element, file)
-            child_blackboard.set(internal, value)
+            self._subtree_literal(child_blackboard, internal, value, model, name, element, file)
         config = self._config(manifest, name, path, element, parent_blackboard, file,
                               extra_allowed=[*remap, "_autoremap"])  # fmt: skip
         node = manifest.builder(name, config)
@@ -321,6 +335,33 @@ class TreeBuilder:
         root = self._build_tree(tree_id, child_blackboard, path, stack, file, element.line)
         node.add_child(root)
         return node
+
+    def _subtree_literal(
+        self, blackboard: Blackboard, internal: str, text: str, model: NodeManifest | None,
+        name: str, element: XmlElement, file: str | None,
+    ) -> None:  # fmt: skip
+        """A literal SubTree port value goes into the SubTree's own blackboard (never
+        remapped). As BT.CPP 4.10 does, a number is kept as a number: `5` an int entry,
+        `2.5` a float (double) entry; other text stays text, converted by the port's type
+        when the TreeNodesModel declares one."""
+        port = model.ports.get(internal) if model is not None else None
+        declared = port.type if port is not None else None
+        number = subtree_literal_number(text)
+        if number is None:
+            value = text if declared is None else self._literal(text, port, name, element, file)
+            blackboard.set_local(internal, value)
+            return
+        kind = type(number)
+        if declared in (int, float) and declared is not kind:
+            fix = f"write {text}.0" if kind is int else "write a whole number (no '.', no 'e')"
+            raise TreeLoadError(
+                f"SubTree '{name}': port '{internal}' is declared {type_name(declared)} in "
+                f"its TreeNodesModel, but BT.CPP stores the literal '{text}' as "
+                f"{'an int' if kind is int else 'a double'} (a port of the other type on "
+                f"that entry is a load error there); {fix}", file=file, line=element.line,
+            )  # fmt: skip
+        typed_by = f'the SubTree literal {internal}="{text}" (line {element.line})'
+        blackboard.set_local(internal, number, kind, typed_by)
 
 
 def _types_entries(port_type: Any) -> bool:

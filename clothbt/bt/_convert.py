@@ -137,6 +137,28 @@ def _base_converter(type_: Any) -> Converter | None:
     return None
 
 
+_INT_LITERAL = re.compile(r"-?[0-9]+\Z")
+_FLOAT_LITERAL = re.compile(r"-?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?\Z")
+_INT64 = range(-(2**63), 2**63)
+
+
+def subtree_literal_number(text: str) -> int | float | None:
+    """The number BT.CPP 4.10 keeps for a SubTree's literal port value, or None (text).
+
+    The whole text must be a number, without '+' or spaces: an integer that fits in 64
+    bits is an int; anything else written as a decimal number (a '.', an exponent, or an
+    integer too large for 64 bits) a float (double).
+    """
+    if len(text) > 400 or not _FLOAT_LITERAL.match(text):
+        return None
+    if _INT_LITERAL.match(text) and len(text) <= 20:
+        value = int(text)
+        if value in _INT64:
+            return value
+    number = float(text)
+    return number if number - number == 0.0 else None  # inf stays text
+
+
 def make_converter(type_: Any) -> Converter:
     return _json_wrapper(type_, _base_converter(type_))
 

@@ -80,12 +80,17 @@ class Tree:
         clock.sleep(sleep_time)
 
     def halt_tree(self) -> None:
-        """Halt every RUNNING node (each exactly once) and reset the tree to IDLE."""
-        if self.root.status is RUNNING:
-            self.root.halt_node()
+        """Halt the tree as BT.CPP's Tree::haltTree() does, then reset it to IDLE.
+
+        The root is halted (which halts every RUNNING node below it, each once), then
+        haltNode() is called on every node, depth first, "just in case": a node's halt()
+        finds nothing left to interrupt, but its _onHalted script runs again, whatever
+        the node's status (the root's twice). StatefulActionNode.on_halted() still runs
+        only for a node that was RUNNING.
+        """
+        self.root.halt_node()
         for node in self.nodes:
-            if node.status is RUNNING:
-                node.halt_node()
+            node.halt_node()
         self.root.reset_status()
 
     # -- lookup ------------------------------------------------------------------------

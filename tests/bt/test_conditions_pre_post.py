@@ -258,13 +258,25 @@ def test_on_halted_runs_when_a_reactive_parent_halts_the_node(make_tree):
     assert tree.root_blackboard["halts"] == 1
 
 
-def test_on_halted_does_not_run_for_a_node_that_was_not_running(make_tree):
+def test_a_parent_halt_runs_on_halted_only_for_a_running_child(make_tree):
+    # BT.CPP control_node.cpp resetChildren(): haltNode() only for a RUNNING child.
+    tree = make_tree(
+        '<Sequence><Act name="a" _onHalted="h := 1"/><Busy name="b" ticks="9"/></Sequence>'
+    )
+    tree.tick_once()
+    tree.root.halt_node()
+    assert "h" not in tree.root_blackboard
+
+
+def test_halt_tree_runs_on_halted_of_every_node_running_or_not(make_tree):
+    # BT.CPP bt_factory.cpp Tree::haltTree(): after rootNode()->haltNode(), a visitor calls
+    # haltNode() on every node "just in case" (trace hand-T5_haltTree_runs_onHalted_of_idle_nodes)
     tree = make_tree(
         '<Sequence><Act name="a" _onHalted="h := 1"/><Busy name="b" ticks="9"/></Sequence>'
     )
     tree.tick_once()
     tree.halt_tree()
-    assert "h" not in tree.root_blackboard
+    assert tree.root_blackboard["h"] == 1
 
 
 # --------------------------------------------------------------- SKIPPED propagation

@@ -2,7 +2,8 @@
 
 BT.CPP src/control_node.cpp haltChild()/resetChildren(): a child is haltNode()-ed only if
 RUNNING, then reset to IDLE; StatefulActionNode::halt() calls onHalted() only if RUNNING.
-Tree::haltTree() halts the root.
+Tree::haltTree() halts the root, then calls haltNode() on every node once more (a no-op
+for halt(), but each node's _onHalted script runs again).
 """
 
 from __future__ import annotations
@@ -95,9 +96,10 @@ def test_reactive_fallback_halts_running_child_once_per_interruption(make_tree, 
     assert rec.starts["b"] == 2
 
 
-def test_halt_tree_runs_the_on_halted_script_of_a_running_node_once(make_tree):
-    # (BT.CPP's Tree::haltTree() also calls haltNode() on every node afterwards "just in
-    # case", which re-runs _onHalted scripts; clothbt promises exactly once.)
+def test_halt_tree_runs_on_halted_scripts_as_bt_cpp_does(make_tree):
+    # BT.CPP Tree::haltTree(): rootNode()->haltNode() (the Sequence's script, and b's, which
+    # was RUNNING), then haltNode() on every node (root included): the root's script runs
+    # twice, b's twice; on_halted() of b itself runs once (only while RUNNING).
     tree = make_tree(
         '<Sequence _onHalted="seq := seq + 1">'
         '  <Busy name="b" ticks="9" _onHalted="b := b + 1"/>'
@@ -107,7 +109,7 @@ def test_halt_tree_runs_the_on_halted_script_of_a_running_node_once(make_tree):
     tree.root_blackboard["b"] = 0
     tree.tick_once()
     tree.halt_tree()
-    assert (tree.root_blackboard["seq"], tree.root_blackboard["b"]) == (1, 1)
+    assert (tree.root_blackboard["seq"], tree.root_blackboard["b"]) == (2, 2)
 
 
 def test_halting_an_async_sequence_resets_its_position(make_tree, rec):

@@ -379,3 +379,22 @@ def test_entry_first_declared_as_string_accepts_a_typed_port_later(factory, xml_
         clock=clock,
     )
     assert tree.tick_once() is SUCCESS
+
+
+def test_an_entry_typed_int_by_one_port_and_float_by_another_is_a_load_error(factory, xml_of):
+    # BT.CPP xml_parsing.cpp: "The creation of the tree failed because the port [k] was
+    # initially created with type [int] and, later type [double] was used somewhere else."
+    factory.register_simple_action("GivesInt", lambda n: SUCCESS, ports=[OutputPort("out", int)])
+    factory.register_simple_action("TakesFloat", lambda n: SUCCESS, ports=[InputPort("x", float)])
+    with pytest.raises(TreeLoadError) as info:
+        factory.create_tree_from_text(
+            xml_of('<Sequence>\n<GivesInt out="{k}"/>\n<TakesFloat x="{k}"/>\n</Sequence>')
+        )
+    assert info.value.line == 5
+    assert str(info.value).endswith(
+        "Error at line 5: node 'TakesFloat' (TakesFloat): blackboard entry 'k' was typed int by "
+        "port 'out' of node 'GivesInt' (line 4), and port 'x' of node 'TakesFloat' (line 5) of "
+        "type float points at it (BT.CPP rejects an entry used with two types); use one type "
+        "for the entry: declare both ports float, or write a number meant as float with a "
+        "decimal point (0.0, not 0)"
+    )

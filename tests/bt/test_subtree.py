@@ -8,7 +8,14 @@ from __future__ import annotations
 
 import pytest
 
-from clothbt.bt import BehaviorTreeError, InputPort, NodeStatus, OutputPort, SyncActionNode
+from clothbt.bt import (
+    BehaviorTreeError,
+    InputPort,
+    NodeStatus,
+    OutputPort,
+    SyncActionNode,
+    TreeLoadError,
+)
 
 SUCCESS = NodeStatus.SUCCESS
 FAILURE = NodeStatus.FAILURE
@@ -386,3 +393,78 @@ def test_subtree_port_remapped_to_a_root_key(make_tree, subtree_xml, said):
     tree.root_blackboard["banner"] = "from the root"
     assert tree.tick_once() is SUCCESS
     assert said == ["from the root"]
+
+
+# ------------------------------------------------- literals kept as numbers (BT.CPP 4.9.1+)
+def test_subtree_literals_are_kept_as_numbers(make_tree, subtree_xml):
+    # BT.CPP 4.10 xml_parsing.cpp recursivelyCreateSubtree: a literal that is a whole
+    # integer is stored as an int, one that parses as a real as a double, else as text
+    # (traces hand-T3 and hand-T4: sx="5" then `sy := sx + 1` gives 6).
+    tree = make_tree(
+        '<SubTree ID="Sub" i="5" n="-12" d="2.5" e="1e3" t="5 apples" p="+5" out="{out}"/>',
+        subtree_xml("Sub", '<Script code="out := i + n + d * 2 + e"/>'),
+    )
+    assert tree.tick_once() is SUCCESS
+    assert tree.root_blackboard["out"] == 5 - 12 + 5.0 + 1000.0
+    sub = tree.find("Sub").subtree_blackboard
+    assert [type(sub[k]) for k in ("i", "n", "d", "e", "t", "p")] == [
+        int, int, float, float, str, str
+    ]  # fmt: skip
+
+
+def test_a_subtree_literal_stays_in_the_subtree_with_autoremap(make_tree, subtree_xml):
+    # BT.CPP: "constant string: just set that constant value into the BB. IMPORTANT: this
+    # must not be autoremapped!!!"
+    tree = make_tree(
+        '<SubTree ID="Sub" _autoremap="true" level="3"/>',
+        subtree_xml("Sub", '<Script code="copied := level"/>'),
+    )
+    tree.root_blackboard["level"] = 7
+    assert tree.tick_once() is SUCCESS
+    assert tree.root_blackboard["level"] == 7  # not overwritten by the literal
+    assert tree.root_blackboard["copied"] == 3  # the write went through autoremapping
+
+
+def test_an_int_literal_read_by_a_float_port_is_a_load_error(factory, xml_of, subtree_xml):
+    # What made trees/deformation_control.xml fail in BT.CPP 4.10: "the port [rigidity] was
+    # initially created with type [int] and, later type [double] was used somewhere else".
+    factory.register_simple_action(
+        "TakesLength", lambda node: SUCCESS, ports=[InputPort("length", float)]
+    )
+    xml = xml_of(
+        '<SubTree ID="Sub" rigidity="0"/>',
+        subtree_xml("Sub", '<TakesLength length="{rigidity}"/>'),
+    )
+    with pytest.raises(TreeLoadError) as info:
+        factory.create_tree_from_text(xml)
+    message = str(info.value)
+    assert "'rigidity' was typed int by the SubTree literal rigidity=\"0\" (line 3)" in message
+    assert "port 'length' of node 'TakesLength' (line 6) of type float" in message
+    assert "0.0, not 0" in message
+    assert info.value.line == 6
+    factory.create_tree_from_text(xml.replace('rigidity="0"', 'rigidity="0.0"'))
+
+
+def test_a_literal_whose_number_kind_contradicts_the_model_is_a_load_error(make_tree, subtree_xml):
+    model = (
+        '<TreeNodesModel><SubTree ID="Sub">'
+        '<input_port name="rigidity" type="double"/><input_port name="count" type="int"/>'
+        "</SubTree></TreeNodesModel>"
+    )
+    body = subtree_xml("Sub", "<AlwaysSuccess/>")
+    with pytest.raises(TreeLoadError, match=r"port 'rigidity' is declared float .*; write 0\.0"):
+        make_tree('<SubTree ID="Sub" rigidity="0" count="2"/>', model, body)
+    with pytest.raises(TreeLoadError, match=r"'count' is declared int .* a whole number"):
+        make_tree('<SubTree ID="Sub" rigidity="0.5" count="2.0"/>', model, body)
+    assert make_tree('<SubTree ID="Sub" rigidity="0.5" count="2"/>', model, body).tick_once()
+
+
+def test_a_mandatory_model_port_must_be_set(make_tree, subtree_xml):
+    # BT.CPP: "In the <TreeNodesModel> the <Subtree ID="Sub"> is defining a mandatory port
+    # called [goal], but you are not remapping it" (not checked with _autoremap).
+    model = '<TreeNodesModel><SubTree ID="Sub"><input_port name="goal"/></SubTree></TreeNodesModel>'
+    body = subtree_xml("Sub", "<AlwaysSuccess/>")
+    with pytest.raises(TreeLoadError, match="declares the port 'goal' without a default"):
+        make_tree('<SubTree ID="Sub"/>', model, body)
+    assert make_tree('<SubTree ID="Sub" goal="{g}"/>', model, body).tick_once() is SUCCESS
+    assert make_tree('<SubTree ID="Sub" _autoremap="1"/>', model, body).tick_once() is SUCCESS

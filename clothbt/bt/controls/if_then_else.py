@@ -9,9 +9,12 @@ from .._status import FAILURE, RUNNING, SKIPPED, SUCCESS, NodeStatus
 class IfThenElse(ControlNode):
     """Ticks the condition once, then the chosen branch until it completes.
 
-    Without an 'else' child a failing condition makes the node FAILURE. The condition is
-    not re-evaluated while the branch is RUNNING (see WhileDoElse for that). A SKIPPED
-    condition makes the node SKIPPED (BT.CPP leaves this case undefined).
+    Without an 'else' child a failing condition makes the node FAILURE and, as in BT.CPP
+    (if_then_else_node.cpp returns before resetChildren()), the condition keeps its FAILURE
+    status: ticked again, a stateful condition returns FAILURE without running again, and
+    its pre-conditions are not checked. The condition is not re-evaluated while the branch
+    is RUNNING (see WhileDoElse for that). A SKIPPED condition makes the node SKIPPED
+    (BT.CPP throws a logic_error there).
     """
 
     children_range = (2, 3)
@@ -33,7 +36,6 @@ class IfThenElse(ControlNode):
                 if len(children) == 3:
                     self._branch = 2
                 else:
-                    self.reset_children()
                     return FAILURE
             else:
                 self.reset_children()

@@ -1,4 +1,9 @@
-"""KeepRunningUntilFailure: RUNNING while the child succeeds; FAILURE when it fails."""
+"""KeepRunningUntilFailure: RUNNING while the child succeeds; FAILURE when it fails.
+
+A SKIPPED child leaves it RUNNING (BT.CPP keep_running_until_failure_node.h: the SKIPPED
+case falls through to `return status()`, which tick() had just set to RUNNING); the child
+is not reset then.
+"""
 
 from __future__ import annotations
 
@@ -15,5 +20,4 @@ class KeepRunningUntilFailure(DecoratorNode):
             return FAILURE
         if status is SUCCESS:
             self.reset_child()
-            return RUNNING
-        return status
+        return RUNNING

@@ -8,7 +8,12 @@ from .._status import FAILURE, SUCCESS, NodeStatus
 
 
 class Precondition(DecoratorNode):
-    """The condition is checked only when the child is not already RUNNING."""
+    """The condition is checked only until the child has started.
+
+    As in BT.CPP (script_precondition.h), the "child started" flag is cleared only when the
+    child completes: PreconditionNode does not override halt(), so after a halt the next
+    tick goes straight to the child without checking `if` again.
+    """
 
     @classmethod
     def provided_ports(cls):
@@ -35,7 +40,3 @@ class Precondition(DecoratorNode):
             self.reset_child()
             self._child_running = False
         return status
-
-    def halt(self) -> None:
-        self._child_running = False
-        super().halt()

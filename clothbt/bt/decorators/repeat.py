@@ -45,7 +45,8 @@ class Repeat(DecoratorNode):
                 return FAILURE
             elif status is RUNNING:
                 return RUNNING
-            else:  # SKIPPED: skip too, keep the count
+            else:  # SKIPPED: skip too, keep the count; reset so it can be skipped again
+                self.reset_child()  # (BT.CPP repeat_node.cpp; halts a child left RUNNING)
                 return SKIPPED
         self._count = 0
         return SUCCESS

@@ -44,7 +44,8 @@ class RetryUntilSuccessful(DecoratorNode):
                     return RUNNING
             elif status is RUNNING:
                 return RUNNING
-            else:
+            else:  # SKIPPED: reset so it can be skipped again (BT.CPP retry_node.cpp)
+                self.reset_child()
                 return SKIPPED
         self._tries = 0
         return FAILURE
