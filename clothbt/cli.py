@@ -74,24 +74,29 @@ PluginsOption = typer.Option(
 def validate(
     trees: list[Path] = typer.Argument(..., help="Tree XML files to check."),
     plugins: list[Path] = PluginsOption,
+    tree_id: str = typer.Option(
+        None, "--tree", help="Check as `run --tree ID` would (default: main_tree_to_execute)."
+    ),
+    allow_include_outside: bool = typer.Option(
+        False, "--allow-include-outside", help="Let <include> name files outside the tree's folder."
+    ),
 ) -> None:
-    """Check tree files against the registered nodes; print file:line for each problem."""
+    """Check tree files as `clothbt run` would before its first tick: every problem, each
+    as file:line: what is wrong; the fix."""
+    from .bt import LoadLimits
+
     factory = make_factory(plugins)
+    if allow_include_outside:
+        factory.limits = LoadLimits(includes_outside_folder=True)
     failed = 0
     for path in trees:
-        try:
-            if not path.is_file():
-                raise BehaviorTreeError(f"{path}: file not found")
-            factory.clear_registered_behavior_trees()
-            tree_ids = factory.register_behavior_tree_from_file(path)
-            own = [t for t in tree_ids]
-            for tree_id in own:
-                factory.create_tree(tree_id, clock=ManualClock())
-        except BehaviorTreeError as exc:
+        problems = factory.check_file(path, tree_id)
+        for problem in problems:
+            typer.echo(problem.describe(), err=True)
+        if problems:
             failed += 1
-            typer.echo(_located(exc, path), err=True)
         else:
-            typer.echo(f"{path}: OK ({len(own)} tree{'s' if len(own) != 1 else ''})")
+            typer.echo(f"{path}: OK")
     raise typer.Exit(1 if failed else 0)
 
 

@@ -21,6 +21,7 @@ from ._errors import (
     TreeLoadError,
 )
 from ._factory import BehaviorTreeFactory
+from ._limits import LoadLimits
 from ._manifest import NodeManifest
 from ._node import (
     ConditionNode,
@@ -37,7 +38,8 @@ from ._tree import Tree
 __all__ = [
     "BehaviorTreeError", "BehaviorTreeFactory", "BidirectionalPort", "Blackboard",
     "BlackboardError", "Clock", "ConditionNode", "ControlNode", "DecoratorNode", "Entry",
-    "InputPort", "LogicError", "ManualClock", "NodeManifest", "NodeStatus", "NodeTickError",
+    "InputPort", "LoadLimits", "LogicError", "ManualClock", "NodeManifest", "NodeStatus",
+    "NodeTickError",
     "NodeType", "OutputPort", "PortDirection", "PortError", "PortInfo", "RegistrationError",
     "ScriptError", "ScriptRuntimeError", "ScriptSyntaxError", "StatefulActionNode",
     "SyncActionNode", "Tree", "TreeLoadError", "TreeNode", "WallClock",

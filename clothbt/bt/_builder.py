@@ -8,6 +8,8 @@ unconvertible literals, scripts that do not parse, missing or recursive SubTrees
 from __future__ import annotations
 
 import difflib
+import enum
+import typing
 from collections.abc import Callable, Iterable
 from typing import TYPE_CHECKING, Any
 
@@ -37,7 +39,12 @@ _ALWAYS_ALLOWED = IGNORED_ATTRIBUTES | frozenset(CONDITION_ATTRIBUTES)
 
 
 def close_matches(word: str, candidates: Iterable[str]) -> str:
-    matches = difflib.get_close_matches(word, list(candidates), n=3, cutoff=0.6)
+    """A "did you mean 'X'?" suffix for spellings close to `word` (or starting with it)."""
+    names = list(candidates)
+    matches = difflib.get_close_matches(word, names, n=3, cutoff=0.6)
+    if not matches and len(word) >= 3:
+        lower = word.lower()
+        matches = sorted(n for n in names if n.lower().startswith(lower))[:3]
     if not matches:
         return ""
     return "; did you mean " + " or ".join(f"'{m}'" for m in matches) + "?"
@@ -53,7 +60,12 @@ class TreeDefinition:
 
 
 class TreeBuilder:
-    """Builds one tree. `manifests`, `trees` and `subtree_models` come from the factory."""
+    """Builds one tree. `manifests`, `trees` and `subtree_models` come from the factory.
+
+    With `problems` None the first problem raises a TreeLoadError; given a list, every
+    problem found is appended to it and building goes on (what `validate` reports), so
+    the first problem of the list is the error creating the tree raises.
+    """
 
     def __init__(
         self,
@@ -62,79 +74,108 @@ class TreeBuilder:
         subtree_models: dict[str, NodeManifest],
         context: TreeContext,
         parse_script: Callable[[str], Any],
+        problems: list[TreeLoadError] | None = None,
     ):
         self.manifests = manifests
         self.trees = trees
         self.subtree_models = subtree_models
         self.context = context
         self.parse_script = parse_script
+        self.problems = problems
         self.nodes: list[TreeNode] = []
         self._uid = 0
 
+    def _report(self, message: str, file: str | None, line: int | None) -> None:
+        error = TreeLoadError(message, file=file, line=line)
+        if self.problems is None:
+            raise error
+        self.problems.append(error)
+
     # -- entry point -------------------------------------------------------------------
-    def build(self, tree_id: str, blackboard: Blackboard) -> TreeNode:
+    def measure(self, tree_id: str) -> bool:
+        """Check, before building, that the tree with every SubTree expanded stays within
+        the context's limits (node count, nesting depth). False when it does not."""
+        limits = self.context.limits
+        size, depth, chain = expanded_size(self.trees, tree_id)
+        definition = self.trees.get(tree_id)
+        file, line = (definition.file, definition.element.line) if definition else (None, None)
+        if size > limits.max_nodes:
+            self._report(
+                f"BehaviorTree '{tree_id}' would have {size:,} nodes with its SubTrees expanded, "
+                f"more than the limit of {limits.max_nodes:,} (LoadLimits.max_nodes); call "
+                "fewer SubTrees (each call copies the whole SubTree)", file, line,
+            )  # fmt: skip
+            return False
+        if depth > limits.max_depth:
+            self._report(
+                f"BehaviorTree '{tree_id}' nests nodes {depth} deep with its SubTrees expanded "
+                f"(SubTree chain {' -> '.join(chain)}), more than the limit of "
+                f"{limits.max_depth} (LoadLimits.max_depth); flatten the chain", file, line,
+            )  # fmt: skip
+            return False
+        return True
+
+    def build(self, tree_id: str, blackboard: Blackboard) -> TreeNode | None:
+        """The root of the tree (None only when problems are collected)."""
         return self._build_tree(tree_id, blackboard, tree_id, (), None, None)
 
     def _build_tree(
         self, tree_id: str, blackboard: Blackboard, path: str, stack: tuple[str, ...],
         file: str | None, line: int | None,
-    ) -> TreeNode:  # fmt: skip
+    ) -> TreeNode | None:  # fmt: skip
         definition = self.trees.get(tree_id)
         if definition is None:
             known = ", ".join(sorted(self.trees)) or "none"
-            raise TreeLoadError(
+            self._report(
                 f"BehaviorTree '{tree_id}' is not defined (known trees: {known})"
-                + close_matches(tree_id, self.trees), file=file, line=line,
+                + (close_matches(tree_id, self.trees) or "; define it or include its file"),
+                file, line,
             )  # fmt: skip
+            return None
         if tree_id in stack:
             cycle = " -> ".join((*stack, tree_id))
-            raise TreeLoadError(f"recursive SubTree: {cycle}", file=file, line=line)
+            self._report(f"recursive SubTree: {cycle}; a tree may not call itself", file, line)
+            return None
         element = definition.element
         if len(element.children) != 1:
-            raise TreeLoadError(
-                f"<BehaviorTree ID='{tree_id}'> must have exactly one child, "
-                f"found {len(element.children)}", file=definition.file, line=element.line,
+            self._report(
+                f"<BehaviorTree ID='{tree_id}'> must have exactly one child, found "
+                f"{len(element.children)}; wrap the children in a <Sequence>",
+                definition.file, element.line,
             )  # fmt: skip
+            self._detached(element.children, blackboard, path, (*stack, tree_id), definition.file)
+            return None
         return self._build_node(
             element.children[0], blackboard, path, (*stack, tree_id), definition.file
         )
 
     # -- nodes -------------------------------------------------------------------------
-    def _node_id(self, element: XmlElement, file: str | None) -> str:
-        if element.tag in EXPLICIT_TAGS:
-            node_id = element.attrib.get("ID")
-            if not node_id:
-                raise TreeLoadError(f"<{element.tag}> needs an ID attribute",
-                                    file=file, line=element.line)  # fmt: skip
-            return node_id
-        return element.tag
-
-    def _manifest(self, node_id: str, element: XmlElement, file: str | None) -> NodeManifest:
-        if element.tag == "SubTree":
-            return self.manifests["SubTree"]
-        manifest = self.manifests.get(node_id)
-        if manifest is None:
-            raise TreeLoadError(
-                f"node '{node_id}' is not registered" + close_matches(node_id, self.manifests),
-                file=file, line=element.line,
-            )  # fmt: skip
-        return manifest
-
     def _build_node(
         self, element: XmlElement, blackboard: Blackboard, parent_path: str,
         stack: tuple[str, ...], file: str | None, segment: str | None = None,
-    ) -> TreeNode:  # fmt: skip
+    ) -> TreeNode | None:  # fmt: skip
         tag = element.tag
-        node_id = self._node_id(element, file) if tag in EXPLICIT_TAGS else tag
-        manifest = self.manifests.get(node_id) if tag != "SubTree" else None
+        node_id = tag
+        manifest = None
+        if tag == "SubTree":
+            manifest = self.manifests["SubTree"]
+        elif tag not in EXPLICIT_TAGS:
+            manifest = self.manifests.get(tag)
         if manifest is None:
-            manifest = self._manifest(node_id, element, file)
+            manifest, node_id = self._explicit_manifest(element, file)
+            if manifest is None:
+                self._detached(element.children, blackboard, parent_path, stack, file)
+                return None
+        if tag == "SubTree":
+            node_id = element.attrib.get("ID") or ""
         name = element.attrib.get("name", node_id)
         path = f"{parent_path}/{segment or name}"
         low, high = manifest.children_range
         count = len(element.children)
-        if count < low or (high is not None and count > high):
-            self._check_children(manifest, node_id, element, file)
+        children_ok = low <= count and (high is None or count <= high)
+        if not children_ok:
+            self._report_children(manifest, node_id, element, file)
+        node = None
         try:
             if manifest.type is _SUBTREE:
                 return self._build_subtree(node_id, name, path, element, blackboard, stack, file)
@@ -143,24 +184,63 @@ class TreeBuilder:
         except TreeLoadError:
             raise
         except BehaviorTreeError as exc:
-            raise TreeLoadError(f"node '{name}' ({node_id}): {exc}",
-                                file=file, line=element.line) from None  # fmt: skip
-        self.nodes.append(node)
+            self._report(f"node '{name}' ({node_id}): {exc}", file, element.line)
+        except Exception as exc:  # a node class whose constructor fails
+            self._report(
+                f"node '{name}' ({node_id}): creating it raised {type(exc).__name__}: {exc}; "
+                "fix the node class or its ports", file, element.line,
+            )  # fmt: skip
         children = element.children
+        if node is None or not children_ok:
+            self._detached(children, blackboard, path, stack, file)
+            return None
+        self.nodes.append(node)
         if children:
             add_child = node.add_child
             build = self._build_node
             for child, child_segment in zip(children, _segments(children), strict=True):
-                add_child(build(child, blackboard, path, stack, file, child_segment))
+                built = build(child, blackboard, path, stack, file, child_segment)
+                if built is not None:
+                    add_child(built)
         return node
 
-    def _check_children(
+    def _explicit_manifest(
+        self, element: XmlElement, file: str | None
+    ) -> tuple[NodeManifest | None, str]:
+        """The manifest of `<Action ID="X">`-style elements and of unknown tags."""
+        tag = element.tag
+        node_id = tag
+        if tag in EXPLICIT_TAGS:
+            node_id = element.attrib.get("ID") or ""
+            if not node_id:
+                self._report(f'<{tag}> needs an ID attribute; write <{tag} ID="NodeName">',
+                             file, element.line)  # fmt: skip
+                return None, node_id
+        manifest = self.manifests.get(node_id)
+        if manifest is None:
+            self._report(
+                f"node '{node_id}' is not registered"
+                + (close_matches(node_id, self.manifests)
+                   or "; check its spelling, or load the plugin that defines it (--plugins DIR)"),
+                file, element.line,
+            )  # fmt: skip
+        return manifest, node_id
+
+    def _detached(
+        self, children: list[XmlElement], blackboard: Blackboard, path: str,
+        stack: tuple[str, ...], file: str | None,
+    ) -> None:  # fmt: skip
+        """Children of an element that could not be built: only checked, for validate."""
+        if self.problems is None:
+            return
+        for child, segment in zip(children, _segments(children), strict=True):
+            self._build_node(child, blackboard, path, stack, file, segment)
+
+    def _report_children(
         self, manifest: NodeManifest, node_id: str, element: XmlElement, file: str | None
     ) -> None:
         low, high = manifest.children_range
         count = len(element.children)
-        if low <= count and (high is None or count <= high):
-            return
         kind = manifest.type.value
         if high == 0:
             expected = "no children"
@@ -170,10 +250,10 @@ class TreeBuilder:
             expected = f"at least {low} child" + ("ren" if low != 1 else "")
         else:
             expected = f"{low} to {high} children"
-        raise TreeLoadError(
-            f"{kind} node '{node_id}' must have {expected}, found {count}",
-            file=file, line=element.line,
-        )  # fmt: skip
+        fix = "wrap the children in a <Sequence>" if high is not None and count > high else (
+            "remove its children" if high == 0 else "add the missing children")  # fmt: skip
+        self._report(f"{kind} node '{node_id}' must have {expected}, found {count}; {fix}",
+                     file, element.line)  # fmt: skip
 
     # -- ports and conditions ----------------------------------------------------------
     def _config(
@@ -182,10 +262,11 @@ class TreeBuilder:
     ) -> NodeConfig:  # fmt: skip
         ports = manifest.ports
         attributes = element.attrib
+        self._uid += 1
+        config = NodeConfig(blackboard, manifest, self.context, path, self._uid,
+                            file=file, line=element.line)  # fmt: skip
         if not ports and not attributes:  # the common leaf: nothing to bind
-            self._uid += 1
-            return NodeConfig(blackboard, manifest, self.context, path, self._uid,
-                              file=file, line=element.line)  # fmt: skip
+            return config
         for attribute in attributes:
             if attribute in ports or attribute in _ALWAYS_ALLOWED or attribute in extra_allowed:
                 continue
@@ -194,24 +275,27 @@ class TreeBuilder:
                 # a misspelt condition is still worth an error.
                 wanted = _CONDITIONS_BY_LOWER.get(attribute.lower())
                 if wanted is not None:
-                    raise TreeLoadError(
+                    self._report(
                         f"node '{name}': unknown attribute '{attribute}'; did you mean '{wanted}'?",
-                        file=file, line=element.line,
+                        file, element.line,
                     )  # fmt: skip
                 continue
             valid = ", ".join(ports) or "none"
-            raise TreeLoadError(
-                f"node '{name}' ({manifest.id}) has no port '{attribute}' "
-                f"(its ports: {valid})" + close_matches(attribute, ports),
-                file=file, line=element.line,
+            self._report(
+                f"node '{name}' ({manifest.id}) has no port '{attribute}' (its ports: {valid})"
+                + (close_matches(attribute, ports) or "; remove the attribute"),
+                file, element.line,
             )  # fmt: skip
-        self._uid += 1
-        config = NodeConfig(blackboard, manifest, self.context, path, self._uid,
-                            file=file, line=element.line)  # fmt: skip
         for port in ports.values():
-            raw = element.attrib.get(port.name)
+            raw = attributes.get(port.name)
             if raw is None:
                 if not port.has_default:
+                    if port.required:
+                        self._report(
+                            f"node '{name}' ({manifest.id}): input port '{port.name}' "
+                            f"({port.type_name}) has no default and is not set; write "
+                            f'{port.name}="..." (a value or a {{key}})', file, element.line,
+                        )  # fmt: skip
                     continue
                 raw = port.default
             self._bind(config, port, raw, name, element, file)
@@ -225,26 +309,40 @@ class TreeBuilder:
         key = blackboard_pointer(raw) if isinstance(raw, str) else None
         if key == "=":
             key = port.name
-        typed = key is not None and _types_entries(port.type)
-        if typed:
+        if key is not None and _types_entries(port.type):
             typed_by = f"port '{port.name}' of node '{name}' (line {element.line})"
-            config.blackboard.create_entry(key, port.type, typed_by)
+            try:
+                config.blackboard.create_entry(key, port.type, typed_by)
+            except BehaviorTreeError as exc:
+                self._report(f"node '{name}' ({config.manifest.id}): {exc}", file, element.line)
+                return
         if port.direction is not PortDirection.INPUT:
             out_key = key if key is not None else (raw if isinstance(raw, str) else None)
             if out_key:
                 config.outputs[port.name] = out_key
         if port.direction is PortDirection.OUTPUT:
             return
+        check = port.violation if port.range is not None or port.choices is not None else None
         if key is not None:
             convert = make_converter(port.type) if converts_strings(port.type) else None
-            config.inputs[port.name] = InputBinding(key, None, convert)
+            config.inputs[port.name] = InputBinding(key, None, convert, check)
             return
         if port.script:
             value = self._script(raw, f"port '{port.name}' of node '{name}'", element, file)
         elif isinstance(raw, str):
             value = self._literal(raw, port, name, element, file)
         else:
-            value = raw  # a typed default given in Python
+            value = raw  # a typed default given in Python (checked at registration)
+        if value is _INVALID:
+            return
+        if check is not None:
+            problem = check(value)
+            if problem is not None:
+                self._report(
+                    f"node '{name}' ({config.manifest.id}): port '{port.name}' {problem}; "
+                    f"write a value {port.constraint}", file, element.line,
+                )  # fmt: skip
+                return
         config.inputs[port.name] = InputBinding(None, value)
 
     def _literal(
@@ -255,28 +353,32 @@ class TreeBuilder:
             return port.type(enums[raw])
         try:
             return make_converter(port.type)(raw)
-        except (ValueError, TypeError) as exc:
-            raise TreeLoadError(
+        except (ValueError, TypeError, RecursionError) as exc:
+            self._report(
                 f"node '{name}': port '{port.name}' expects {port.type_name}, "
-                f"cannot convert '{raw}': {exc}", file=file, line=element.line,
-            ) from None  # fmt: skip
+                f"cannot convert '{raw}': {exc}; write {_example(port.type)}",
+                file, element.line,
+            )  # fmt: skip
+            return _INVALID
 
     def _script(self, source: str, what: str, element: XmlElement, file: str | None) -> Any:
         try:
             return self.parse_script(source)
         except ScriptSyntaxError as exc:
-            raise TreeLoadError(f"{what}: {exc}", file=file, line=element.line) from None
+            self._report(f"{what}: {exc}; fix the script", file, element.line)
+            return _INVALID
 
     def _conditions(
         self, element: XmlElement, blackboard: Blackboard, name: str, file: str | None
     ) -> Conditions | None:
         if not any(attribute[:1] == "_" for attribute in element.attrib):
             return None
-        scripts = {
-            attribute: self._script(source, f"{attribute} of node '{name}'", element, file)
-            for attribute, source in element.attrib.items()
-            if attribute in CONDITION_ATTRIBUTES
-        }
+        scripts = {}
+        for attribute, source in element.attrib.items():
+            if attribute in CONDITION_ATTRIBUTES:
+                script = self._script(source, f"{attribute} of node '{name}'", element, file)
+                if script is not _INVALID:
+                    scripts[attribute] = script
         if not scripts:
             return None
         return Conditions(self.context.script_environment(blackboard), scripts)
@@ -285,24 +387,30 @@ class TreeBuilder:
     def _build_subtree(
         self, tree_id: str, name: str, path: str, element: XmlElement,
         parent_blackboard: Blackboard, stack: tuple[str, ...], file: str | None,
-    ) -> TreeNode:  # fmt: skip
+    ) -> TreeNode | None:  # fmt: skip
         manifest = self.manifests["SubTree"]
+        if not tree_id:
+            self._report('<SubTree> needs an ID attribute: the ID of the tree to call; write '
+                         '<SubTree ID="TreeName">', file, element.line)  # fmt: skip
+            return None
         model = self.subtree_models.get(tree_id)
         remap = {
             k: v for k, v in element.attrib.items()
             if k not in IGNORED_ATTRIBUTES and k not in CONDITION_ATTRIBUTES and k != "_autoremap"
         }  # fmt: skip
+        autoremap = False
         try:
             autoremap = parse_bool(element.attrib.get("_autoremap", "false"))
         except ValueError as exc:
-            raise TreeLoadError(f"SubTree '{name}': _autoremap: {exc}",
-                                file=file, line=element.line) from None  # fmt: skip
+            self._report(f"SubTree '{name}': _autoremap: {exc}", file, element.line)
         if model is not None:
             for port_name in remap:
                 if port_name not in model.ports:
-                    raise TreeLoadError(
+                    self._report(
                         f"SubTree '{tree_id}' has no port '{port_name}' in its TreeNodesModel"
-                        + close_matches(port_name, model.ports), file=file, line=element.line,
+                        + (close_matches(port_name, model.ports)
+                           or "; declare it in the model or remove the attribute"),
+                        file, element.line,
                     )  # fmt: skip
             # BT.CPP xml_parsing.cpp: without _autoremap, a model port the XML does not set
             # takes its default, and one without a default is mandatory.
@@ -311,12 +419,13 @@ class TreeBuilder:
                     continue
                 default = port.default_as_text()
                 if not default:  # BT.CPP: an empty default string is no default
-                    raise TreeLoadError(
+                    self._report(
                         f"SubTree '{tree_id}': its TreeNodesModel declares the port "
                         f"'{port.name}' without a default, and this SubTree does not set it; "
                         f'write {port.name}="{{key}}" or a value, or give the port a default',
-                        file=file, line=element.line,
+                        file, element.line,
                     )  # fmt: skip
+                    continue
                 remap[port.name] = default
         child_blackboard = Blackboard(parent=parent_blackboard)
         child_blackboard.enable_autoremapping(autoremap)
@@ -333,7 +442,8 @@ class TreeBuilder:
         node.subtree_blackboard = child_blackboard
         self.nodes.append(node)
         root = self._build_tree(tree_id, child_blackboard, path, stack, file, element.line)
-        node.add_child(root)
+        if root is not None:
+            node.add_child(root)
         return node
 
     def _subtree_literal(
@@ -348,20 +458,92 @@ class TreeBuilder:
         declared = port.type if port is not None else None
         number = subtree_literal_number(text)
         if number is None:
-            value = text if declared is None else self._literal(text, port, name, element, file)
-            blackboard.set_local(internal, value)
+            value = text if port is None or declared is None else (
+                self._literal(text, port, name, element, file))  # fmt: skip
+            if value is not _INVALID:
+                blackboard.set_local(internal, value)
             return
         kind = type(number)
         if declared in (int, float) and declared is not kind:
             fix = f"write {text}.0" if kind is int else "write a whole number (no '.', no 'e')"
-            raise TreeLoadError(
+            self._report(
                 f"SubTree '{name}': port '{internal}' is declared {type_name(declared)} in "
                 f"its TreeNodesModel, but BT.CPP stores the literal '{text}' as "
                 f"{'an int' if kind is int else 'a double'} (a port of the other type on "
-                f"that entry is a load error there); {fix}", file=file, line=element.line,
+                f"that entry is a load error there); {fix}", file, element.line,
             )  # fmt: skip
+            return
         typed_by = f'the SubTree literal {internal}="{text}" (line {element.line})'
         blackboard.set_local(internal, number, kind, typed_by)
+
+
+_INVALID: Any = object()  # a value that could not be read (its problem was reported)
+
+
+def _example(port_type: Any) -> str:
+    """How to write a literal of `port_type`, for the fix part of a message."""
+    if port_type is int:
+        return "an integer such as 3"
+    if port_type is float:
+        return "a number such as 0.5"
+    if port_type is bool:
+        return "true or false"
+    if typing.get_origin(port_type) in (list, tuple):
+        return "values separated by ';' such as 1;2;3"
+    if isinstance(port_type, type) and issubclass(port_type, enum.Enum):
+        return "one of " + ", ".join(port_type.__members__)
+    return f"a {type_name(port_type)} value, or json:... (or a {{key}})"
+
+
+def expanded_size(
+    trees: dict[str, TreeDefinition], tree_id: str
+) -> tuple[int, int, tuple[str, ...]]:
+    """(nodes, nesting depth, deepest SubTree chain) of `tree_id` with every SubTree
+    expanded, computed per definition without expanding anything (a SubTree called ten
+    times by seven levels is 10**7 nodes: counted, not built). Unknown or recursive
+    SubTrees count as one node (the builder reports them)."""
+    local: dict[str, tuple[int, int, list[tuple[str, int]]]] = {}
+    result: dict[str, tuple[int, int, tuple[str, ...]]] = {}
+    on_path: set[str] = set()
+    stack: list[tuple[str, bool]] = [(tree_id, False)]
+    while stack:
+        current, done = stack.pop()
+        if done:
+            on_path.discard(current)
+            count, deepest, calls = local[current]
+            chain: tuple[str, ...] = (current,)
+            for callee, at in calls:
+                sub = result.get(callee)
+                if sub is None:  # unknown or recursive: the builder reports it
+                    continue
+                count += sub[0]
+                if at + sub[1] > deepest:
+                    deepest, chain = at + sub[1], (current, *sub[2])
+            result[current] = (count, deepest, chain)
+            continue
+        if current in result or current in on_path or current not in trees:
+            continue
+        on_path.add(current)
+        if current not in local:
+            local[current] = _local_size(trees[current].element)
+        stack.append((current, True))
+        stack.extend((callee, False) for callee, _ in local[current][2])
+    return result.get(tree_id, (0, 0, (tree_id,)))
+
+
+def _local_size(tree: XmlElement) -> tuple[int, int, list[tuple[str, int]]]:
+    """Elements of one <BehaviorTree>, its depth, and its SubTree calls with their depth."""
+    count = deepest = 0
+    calls: list[tuple[str, int]] = []
+    pending = [(child, 1) for child in tree.children]
+    while pending:
+        element, depth = pending.pop()
+        count += 1
+        deepest = max(deepest, depth)
+        if element.tag == "SubTree":
+            calls.append((element.attrib.get("ID", ""), depth))
+        pending.extend((child, depth + 1) for child in element.children)
+    return count, deepest, calls
 
 
 def _types_entries(port_type: Any) -> bool:

@@ -6,6 +6,7 @@ from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any
 
 from ._clock import Clock, WallClock
+from ._limits import DEFAULT_LIMITS, LoadLimits
 from ._status import FAILURE, IDLE, RUNNING, SKIPPED, SUCCESS, NodeStatus
 
 if TYPE_CHECKING:
@@ -17,13 +18,15 @@ if TYPE_CHECKING:
 class TreeContext:
     """State shared by every node of one tree: clock, wake-up signal, scripting enums."""
 
-    __slots__ = ("_script_cache", "clock", "enums", "next_deadline", "services", "wake_up")
+    __slots__ = ("_script_cache", "clock", "enums", "limits", "next_deadline", "services",
+                 "wake_up")  # fmt: skip
 
     def __init__(
         self, clock: Clock | None = None, enums: Mapping[str, int] | None = None,
-        services: Any = None,
+        services: Any = None, limits: LoadLimits = DEFAULT_LIMITS,
     ):  # fmt: skip
         self.clock: Clock = clock if clock is not None else WallClock()
+        self.limits = limits
         self.enums: dict[str, int] = dict(enums or {})
         # Whatever the application gives its nodes (clothbt's runner: the robot context).
         self.services = services
@@ -52,14 +55,23 @@ class TreeContext:
 
 
 class InputBinding:
-    """Where an input port's value comes from: a constant (`key` None) or a blackboard key."""
+    """Where an input port's value comes from: a constant (`key` None) or a blackboard key.
 
-    __slots__ = ("convert", "key", "value")
+    `convert` turns a string read from the blackboard into the port's type; `check` (the
+    port's constraint, when it declares one) says why a blackboard value is not allowed.
+    A constant was converted and checked when the tree loaded.
+    """
 
-    def __init__(self, key: str | None, value: Any = None, convert: Callable | None = None):
+    __slots__ = ("check", "convert", "key", "value")
+
+    def __init__(
+        self, key: str | None, value: Any = None, convert: Callable | None = None,
+        check: Callable[[Any], str | None] | None = None,
+    ):  # fmt: skip
         self.key = key
         self.value = value
         self.convert = convert
+        self.check = check
 
 
 class Conditions:

@@ -2,9 +2,15 @@
 
 from __future__ import annotations
 
+from ._limits import capped
+
 
 class BehaviorTreeError(Exception):
-    """Root of every error raised by `clothbt.bt`."""
+    """Root of every error raised by `clothbt.bt`. Its text is capped in length
+    (MAX_MESSAGE characters): a hostile file cannot make an error message huge."""
+
+    def __str__(self) -> str:
+        return capped(super().__str__())
 
 
 class TreeLoadError(BehaviorTreeError):
@@ -15,7 +21,7 @@ class TreeLoadError(BehaviorTreeError):
     """
 
     def __init__(self, message: str, *, file: str | None = None, line: int | None = None):
-        self.message = message
+        self.message = capped(message)
         self.file = file
         self.line = line
         super().__init__(self._format())
@@ -24,6 +30,11 @@ class TreeLoadError(BehaviorTreeError):
         where = f"{self.file}: " if self.file else ""
         at = f"Error at line {self.line}: " if self.line is not None else ""
         return f"{where}{at}{self.message}"
+
+    def describe(self) -> str:
+        """``file:line: message``: how `clothbt validate` and `clothbt run` print it."""
+        where = self.file or "<text>"
+        return f"{where}:{self.line}: {self.message}" if self.line else f"{where}: {self.message}"
 
     def located(self, *, file: str | None = None, line: int | None = None) -> TreeLoadError:
         """Fill in a location the raiser did not know."""

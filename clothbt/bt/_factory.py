@@ -12,17 +12,18 @@ from ._blackboard import Blackboard
 from ._builder import TreeBuilder, TreeDefinition, close_matches
 from ._clock import Clock
 from ._config import TreeContext
+from ._convert import make_converter
+from ._documents import DocumentLoader, MainTreeChoice
 from ._errors import RegistrationError, TreeLoadError
+from ._limits import DEFAULT_LIMITS, LoadLimits
 from ._manifest import NodeManifest
-from ._model_xml import read_tree_nodes_model, write_tree_nodes_model
+from ._model_xml import write_tree_nodes_model
 from ._node import SimpleActionNode, SimpleConditionNode, TreeNode
-from ._ports import PortInfo
-from ._status import NodeStatus, NodeType
+from ._ports import PortInfo, blackboard_pointer
+from ._status import NodeStatus
 from ._tree import Tree
-from ._xml import parse_xml
 
 RESERVED_PORT_NAMES = {"ID", "name", "_autoremap"}
-MAX_INCLUDE_DEPTH = 32
 
 
 class BehaviorTreeFactory:
@@ -31,12 +32,14 @@ class BehaviorTreeFactory:
     Every BehaviorTree.CPP 4 built-in node is registered on construction.
     """
 
-    def __init__(self) -> None:
+    def __init__(self, limits: LoadLimits | None = None) -> None:
+        # What a tree file may ask of the loader (sizes, depths, includes): see LoadLimits.
+        self.limits = limits if limits is not None else DEFAULT_LIMITS
         self._manifests: dict[str, NodeManifest] = {}
         self._trees: dict[str, TreeDefinition] = {}
         self._subtree_models: dict[str, NodeManifest] = {}
         self._enums: dict[str, int] = {}
-        self._main_tree: str | None = None
+        self._main = MainTreeChoice(None)
         self._origin = "builtin"
         self.plugin_errors: list[Any] = []
         from ._builtins import register_builtins
@@ -118,86 +121,10 @@ class BehaviorTreeFactory:
 
     # -- tree definitions --------------------------------------------------------------
     def register_behavior_tree_from_text(self, xml_text: str) -> list[str]:
-        return self._register_document(xml_text, None, ())
+        return DocumentLoader(self).load_text(xml_text)
 
     def register_behavior_tree_from_file(self, path: str | Path) -> list[str]:
-        return self._register_file(Path(path), (), None, None)
-
-    def _register_file(
-        self, path: Path, chain: tuple[Path, ...], parent: str | None, line: int | None
-    ) -> list[str]:
-        resolved = path.resolve()
-        if resolved in chain:
-            raise TreeLoadError(f"<include> cycle: {path}", file=parent, line=line)
-        try:
-            text = path.read_text(encoding="utf-8")
-        except FileNotFoundError:
-            raise TreeLoadError(f"file not found: {path}", file=parent, line=line) from None
-        except (OSError, UnicodeDecodeError) as exc:
-            raise TreeLoadError(f"cannot read {path}: {exc}", file=parent, line=line) from None
-        return self._register_document(text, str(path), (*chain, resolved))
-
-    def _register_document(self, text: str, file: str | None, chain: tuple) -> list[str]:
-        root = parse_xml(text, file)
-        if root.tag != "root":
-            raise TreeLoadError(f"the root element must be <root>, not <{root.tag}>",
-                                file=file, line=root.line)  # fmt: skip
-        version = root.attrib.get("BTCPP_format", "4")
-        if version != "4":
-            raise TreeLoadError(
-                f'BTCPP_format="{version}" is not supported: clothbt reads BehaviorTree.CPP 4 '
-                'files (<root BTCPP_format="4">)', file=file, line=root.line,
-            )  # fmt: skip
-        if len(chain) > MAX_INCLUDE_DEPTH:
-            raise TreeLoadError("includes are nested too deeply", file=file, line=root.line)
-        registered: list[str] = []
-        base = Path(file).parent if file else Path.cwd()
-        pending: dict[str, TreeDefinition] = {}
-        for element in root.children:
-            if element.tag == "include":
-                include = element.attrib.get("path")
-                if not include:
-                    raise TreeLoadError("<include> needs a path attribute",
-                                        file=file, line=element.line)  # fmt: skip
-                registered += self._register_file(base / include, chain, file, element.line)
-            elif element.tag == "BehaviorTree":
-                tree_id = element.attrib.get("ID")
-                if not tree_id:
-                    trees = [c for c in root.children if c.tag == "BehaviorTree"]
-                    if len(trees) > 1:
-                        raise TreeLoadError("<BehaviorTree> needs an ID attribute",
-                                            file=file, line=element.line)  # fmt: skip
-                    tree_id = "MainTree"
-                existing = pending.get(tree_id) or self._trees.get(tree_id)
-                # Loading the same file (or text) again replaces its trees.
-                if tree_id in pending or (existing is not None and existing.file != file):
-                    previous = existing.file or "text"
-                    raise TreeLoadError(
-                        f"BehaviorTree '{tree_id}' is defined twice (first in {previous})",
-                        file=file, line=element.line,
-                    )  # fmt: skip
-                pending[tree_id] = TreeDefinition(tree_id, element, file)
-                registered.append(tree_id)
-            elif element.tag == "TreeNodesModel":
-                for model in read_tree_nodes_model(element, file):
-                    if model.type is NodeType.SUBTREE:
-                        self._subtree_models[model.id] = model
-            else:
-                raise TreeLoadError(
-                    f"unexpected element <{element.tag}> under <root>; expected <BehaviorTree>, "
-                    "<include> or <TreeNodesModel>", file=file, line=element.line,
-                )  # fmt: skip
-        self._trees.update(pending)
-        main = root.attrib.get("main_tree_to_execute")
-        if not chain or len(chain) == 1:
-            own = [t for t in pending]
-            if main:
-                self._main_tree = main
-            elif len(own) == 1:
-                self._main_tree = own[0]
-            elif own:
-                self._main_tree = None
-        return registered
+        return DocumentLoader(self).load_file(Path(path))
 
     def registered_behavior_trees(self) -> list[str]:
         return list(self._trees)
@@ -205,7 +132,7 @@ class BehaviorTreeFactory:
     def clear_registered_behavior_trees(self) -> None:
         self._trees.clear()
         self._subtree_models.clear()
-        self._main_tree = None
+        self._main = MainTreeChoice(None)
 
     # -- tree creation -----------------------------------------------------------------
     def create_tree(
@@ -217,25 +144,60 @@ class BehaviorTreeFactory:
         `services` is handed to every node as `node.services` (the application's context:
         clothbt's runner passes the robot, sensors and controllers there).
         """
-        if tree_id is None:
-            tree_id = self._main_tree
-            if tree_id is None:
-                raise TreeLoadError(
-                    "several BehaviorTrees are defined and none is chosen: set "
-                    "main_tree_to_execute on <root> or pass the tree ID"
-                )
-        if tree_id not in self._trees:
-            known = ", ".join(self._trees) or "none"
-            raise TreeLoadError(f"BehaviorTree '{tree_id}' is not registered (known: {known})"
-                                + close_matches(tree_id, self._trees))  # fmt: skip
+        tree_id = self._chosen_tree(tree_id, None)
+        assert tree_id is not None
         blackboard = blackboard if blackboard is not None else Blackboard()
-        context = TreeContext(clock, self._enums, services)
+        context = TreeContext(clock, self._enums, services, self.limits)
+        builder = self._builder(context, None)
+        builder.measure(tree_id)
+        root = builder.build(tree_id, blackboard)
+        assert root is not None
+        return Tree(root, builder.nodes, blackboard, context, tree_id)
+
+    def _builder(self, context: TreeContext, problems: list[TreeLoadError] | None) -> TreeBuilder:
         from .scripting import parse_script
 
-        builder = TreeBuilder(self._manifests, self._trees, self._subtree_models, context,
-                              parse_script)  # fmt: skip
-        root = builder.build(tree_id, blackboard)
-        return Tree(root, builder.nodes, blackboard, context, tree_id)
+        return TreeBuilder(self._manifests, self._trees, self._subtree_models, context,
+                           parse_script, problems)  # fmt: skip
+
+    def _chosen_tree(self, tree_id: str | None, problems: list[TreeLoadError] | None) -> str | None:
+        """The tree to create: `tree_id`, else the loaded document's main tree."""
+        main = self._main
+        if tree_id is not None:
+            if tree_id in self._trees:
+                return tree_id
+            known = ", ".join(self._trees) or "none"
+            error = TreeLoadError(
+                f"no BehaviorTree has the ID '{tree_id}' (defined: {known})"
+                + (close_matches(tree_id, self._trees) or "; pass one of the defined IDs"),
+                file=main.file,
+            )  # fmt: skip
+        elif not self._trees:
+            error = TreeLoadError(
+                'no <BehaviorTree> is defined; add <BehaviorTree ID="Main"> ... </BehaviorTree>',
+                file=main.file, line=main.line,
+            )  # fmt: skip
+        elif main.tree_id is None:
+            error = TreeLoadError(
+                "several BehaviorTrees are defined and none is chosen ("
+                + ", ".join(main.candidates or self._trees)
+                + '); write main_tree_to_execute="ID" on <root>, or pass the tree ID '
+                "(clothbt run --tree ID)", file=main.file, line=main.line,
+            )  # fmt: skip
+        elif main.tree_id not in self._trees:
+            known = ", ".join(self._trees) or "none"
+            error = TreeLoadError(
+                f"main_tree_to_execute=\"{main.tree_id}\" names no BehaviorTree (defined: "
+                f"{known})" + (close_matches(main.tree_id, self._trees)
+                               or "; write the ID of one of them"),
+                file=main.file, line=main.line,
+            )  # fmt: skip
+        else:
+            return main.tree_id
+        if problems is None:
+            raise error
+        problems.append(error)
+        return None
 
     def create_tree_from_text(
         self, xml_text: str, blackboard: Blackboard | None = None, clock: Clock | None = None,
@@ -246,13 +208,28 @@ class BehaviorTreeFactory:
 
     def create_tree_from_file(
         self, path: str | Path, blackboard: Blackboard | None = None, clock: Clock | None = None,
-        services: Any = None,
+        services: Any = None, *, tree_id: str | None = None,
     ) -> Tree:  # fmt: skip
+        """Load `path` (with its includes) and create its main tree, or `tree_id`.
+
+        Raises TreeLoadError with the first problem `check_file(path, tree_id)` reports.
+        """
         self.register_behavior_tree_from_file(path)
         try:
-            return self.create_tree(None, blackboard, clock, services)
+            return self.create_tree(tree_id, blackboard, clock, services)
         except TreeLoadError as exc:
             raise exc.located(file=str(path)) from None
+
+    def check_file(self, path: str | Path, tree_id: str | None = None) -> list[TreeLoadError]:
+        """Every problem of the tree file `path`, each with its file and line.
+
+        What `create_tree_from_file(path, tree_id=tree_id)` rejects before the first tick
+        (its error is the first problem of this list), and the problems of the file's other
+        trees. The factory's registered trees are left as they were.
+        """
+        from ._validate import check_file
+
+        return check_file(self, Path(path), tree_id)
 
     # -- models ------------------------------------------------------------------------
     def tree_nodes_model_xml(self, include_builtin: bool = False) -> str:
@@ -290,5 +267,23 @@ def _ports_of(node_class: type[TreeNode], node_id: str) -> dict[str, PortInfo]:
             raise RegistrationError(f"'{node_id}': port name '{port.name}' is reserved")
         if port.name in ports:
             raise RegistrationError(f"'{node_id}': port '{port.name}' is declared twice")
+        _check_default(node_id, port)
         ports[port.name] = port
     return ports
+
+
+def _check_default(node_id: str, port: PortInfo) -> None:
+    """A declared default must satisfy the port's own constraint."""
+    if not port.has_default or (port.range is None and port.choices is None):
+        return
+    value = port.default
+    if isinstance(value, str) and blackboard_pointer(value) is None:
+        try:
+            value = make_converter(port.type)(value)
+        except (ValueError, TypeError) as exc:
+            raise RegistrationError(f"'{node_id}': default of port '{port.name}': {exc}") from None
+    elif isinstance(value, str):
+        return  # a {key}: checked when the node reads it
+    problem = port.violation(value)
+    if problem is not None:
+        raise RegistrationError(f"'{node_id}': the default of port '{port.name}' {problem}")

@@ -116,6 +116,14 @@ class TreeNode:
                     f"node '{self.path}': input port '{name}' reads blackboard entry "
                     f"'{key}' = {value!r}: {exc}"
                 ) from None
+        check = binding.check
+        if check is not None:
+            problem = check(value)
+            if problem is not None:
+                raise PortError(
+                    f"node '{self.path}': input port '{name}' reads blackboard entry "
+                    f"'{key}': {problem}"
+                )
         return value
 
     def _no_input(self, name: str, default: Any, key: str | None) -> Any:

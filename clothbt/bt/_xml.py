@@ -32,6 +32,22 @@ class _Reject(Exception):
     pass
 
 
+def _hint(text: str, exc: expat.ExpatError) -> str:
+    """The fix for the usual mistake: a bare < or & inside an attribute (a script)."""
+    lines = text.splitlines()
+    if not exc.lineno or exc.lineno > len(lines):
+        return ""
+    line, column = lines[exc.lineno - 1], exc.offset or 0
+    here = line[column : column + 1]
+    before = line[column - 1 : column] if column else ""
+    if here == "<":
+        return f" at column {column + 1} (a '<'); inside an attribute value write &lt; for <"
+    if "&" in (here, before):
+        return (f" at column {column + 1} (a '&'); inside an attribute value write &amp; "
+                "for & (a && b: a &amp;&amp; b)")  # fmt: skip
+    return f" at column {column + 1}"
+
+
 def parse_xml(text: str, file: str | None = None) -> XmlElement:
     parser = expat.ParserCreate()
     parser.SetParamEntityParsing(expat.XML_PARAM_ENTITY_PARSING_NEVER)
@@ -78,6 +94,7 @@ def parse_xml(text: str, file: str | None = None) -> XmlElement:
         raise TreeLoadError(str(exc), file=file, line=parser.CurrentLineNumber) from None
     except expat.ExpatError as exc:
         message = expat.errors.messages.get(exc.code, str(exc)) if exc.code else str(exc)
+        message += _hint(text, exc)
         raise TreeLoadError(f"malformed XML: {message}", file=file, line=exc.lineno) from None
     except (ValueError, RecursionError) as exc:
         raise TreeLoadError(f"malformed XML: {exc}", file=file) from None

@@ -46,19 +46,22 @@ class DeformationControl(TaskNode, StatefulActionNode):
                 "the feature held by the gripper, tracked "
                 "through the gripper's motion while it hides it (-1: the nearest)",
             ),
-            InputPort("gain", float, 3.5, "K, 1/s"),
-            InputPort("alpha", float, 0.1, "Broyden update rate in (0, 1]"),
+            InputPort("gain", float, 3.5, "K, 1/s", range="(0, inf)"),
+            InputPort("alpha", float, 0.1, "Broyden update rate", range="(0, 1]"),
             InputPort(
                 "rigidity_length",
                 float,
                 0.0,
                 "m; > 0 starts J from the diminishing-rigidity prior exp(-distance/length) "
                 "(0: from the identity, as the paper)",
+                range="[0, inf)",
             ),
-            InputPort("tolerance", float, 0.0, "m per feature; 0: the scene's tolerance"),
-            InputPort("stacked_tolerance", float, 0.0, STACKED_TOLERANCE_HELP),
-            InputPort("timeout", float, 60.0, "s"),
-            InputPort("max_speed", float, 0.05, "m/s, end-effector speed bound"),
+            InputPort(
+                "tolerance", float, 0.0, "m per feature; 0: the scene's tolerance", range="[0, inf)"
+            ),
+            InputPort("stacked_tolerance", float, 0.0, STACKED_TOLERANCE_HELP, range="[0, inf)"),
+            InputPort("timeout", float, 60.0, "s", range="(0, inf)"),
+            InputPort("max_speed", float, 0.05, "m/s, end-effector speed bound", range="(0, inf)"),
             InputPort("cbf", bool, False, "keep the features on the table (barrier filter)"),
             InputPort("lift", float, 0.01, "m the grasped point is raised while dragging"),
             InputPort("min_step", float, 0.002, "m of gripper motion per Jacobian update"),

@@ -44,9 +44,15 @@ class MoveEndEffectorAndCheck(TaskNode, StatefulActionNode):
             InputPort("offset_range", float, 0.01, "m, range of the vertical retry offset"),
             InputPort("check_distance", float, 0.03, "m moved horizontally to test the grasp"),
             InputPort("check_period", float, 1.5, "s allowed for the test move"),
-            InputPort("follow_ratio", float, 0.5, "feature motion / gripper motion to pass"),
-            InputPort("speed", float, 0.08, "m/s, tcp speed"),
-            InputPort("timeout", float, 20.0, "s allowed for one attempt"),
+            InputPort(
+                "follow_ratio",
+                float,
+                0.5,
+                "feature motion / gripper motion to pass",
+                range="(0, 1]",
+            ),
+            InputPort("speed", float, 0.08, "m/s, tcp speed", range="(0, inf)"),
+            InputPort("timeout", float, 20.0, "s allowed for one attempt", range="(0, inf)"),
         ]
 
     def __init__(self, name, config):

@@ -54,7 +54,7 @@ class Probe(SyncActionNode):
 
     @classmethod
     def provided_ports(cls):
-        return [InputPort(name, type_) for name, type_ in _TYPES.items()]
+        return [InputPort(name, type_, optional=True) for name, type_ in _TYPES.items()]
 
     def tick(self) -> NodeStatus:
         Probe.last = {
@@ -177,7 +177,7 @@ class Passer(SyncActionNode):
         return [
             InputPort("in", int, default=1),
             OutputPort("out", int),
-            BidirectionalPort("io", int),
+            BidirectionalPort("io", int, optional=True),
         ]
 
     def tick(self) -> NodeStatus:
@@ -228,7 +228,7 @@ class Defaults(SyncActionNode):
             InputPort("ratio", float, default="0.25"),
             InputPort("from_bb", int, default="{point}"),
             InputPort("same_name", int, default="{=}"),
-            InputPort("required", int),
+            InputPort("required", int, optional=True),
         ]
 
     def tick(self) -> NodeStatus:
@@ -274,20 +274,34 @@ def test_xml_value_overrides_the_default(factory, xml_of, clock):
     assert Defaults.seen["fallback"] == 1
 
 
-def test_missing_port_without_default_raises_port_error_when_read(factory, xml_of, clock):
-    # BT.CPP gtest_ports.cpp PortTest.MissingPort: the tick throws
-    class Strict(SyncActionNode):
-        @classmethod
-        def provided_ports(cls):
-            return [InputPort("needed", int)]
+class Strict(SyncActionNode):
+    @classmethod
+    def provided_ports(cls):
+        return [InputPort("needed", int), InputPort("maybe", int, optional=True)]
 
-        def tick(self):
-            self.get_input("needed")
-            return SUCCESS
+    def tick(self):
+        self.get_input("maybe")
+        return SUCCESS
 
+
+def test_a_required_port_left_unset_is_a_load_error(factory, xml_of):
+    # BT.CPP gtest_ports.cpp PortTest.MissingPort throws at the first tick; clothbt rejects
+    # the tree when it loads (what `clothbt validate` promises: no surprise at run time).
     factory.register_node_type(Strict)
-    tree = factory.create_tree_from_text(xml_of('<Strict name="strict"/>'), clock=clock)
-    with pytest.raises(BehaviorTreeError, match="needed"):
+    with pytest.raises(TreeLoadError) as info:
+        factory.create_tree_from_text(xml_of('<Sequence>\n<Strict name="strict"/>\n</Sequence>'))
+    assert info.value.line == 4
+    assert info.value.message == (
+        "node 'strict' (Strict): input port 'needed' (int) has no default and is not set; "
+        'write needed="..." (a value or a {key})'
+    )
+
+
+def test_an_optional_port_left_unset_raises_port_error_when_read(factory, xml_of, clock):
+    # BT.CPP gtest_ports.cpp PortTest.MissingPort: the tick throws
+    factory.register_node_type(Strict)
+    tree = factory.create_tree_from_text(xml_of('<Strict needed="1"/>'), clock=clock)
+    with pytest.raises(BehaviorTreeError, match="'maybe' is not set and has no default"):
         tree.tick_once()
 
 

@@ -30,8 +30,9 @@ class _Switch(ControlNode):
 
     @classmethod
     def provided_ports(cls):
-        ports = [InputPort("variable", str)]
-        ports += [InputPort(f"case_{i}", str) for i in range(1, cls.cases + 1)]
+        # Optional, as in BT.CPP (switch_node.h): no variable, or no case, picks the default.
+        ports = [InputPort("variable", str, optional=True)]
+        ports += [InputPort(f"case_{i}", str, optional=True) for i in range(1, cls.cases + 1)]
         return ports
 
     def __init__(self, name, config):
