@@ -73,8 +73,8 @@ class Blackboard:
         entry = self._storage.get(key)
         if entry is not None:
             return entry
-        if key[:1] == "@":
-            return self.root().get_entry(key[1:])
+        if key[:1] == "@":  # the root's entry; "@@k" is "@k" (BT.CPP recurses), not a loop
+            return self.root().get_entry(key.lstrip("@"))
         parent = self._parent
         if parent is not None:
             external = self._remap.get(key)
@@ -93,7 +93,7 @@ class Blackboard:
         when a port of another type points at the entry later.
         """
         if key[:1] == "@":
-            return self.root().create_entry(key[1:], type_, typed_by)
+            return self.root().create_entry(key.lstrip("@"), type_, typed_by)
         entry = self._storage.get(key)
         if entry is None:
             parent = self._parent
@@ -138,7 +138,7 @@ class Blackboard:
     def unset(self, key: str) -> None:
         """Remove `key` from this blackboard and, when it is remapped, from where it lives."""
         if key[:1] == "@":
-            self.root().unset(key[1:])
+            self.root().unset(key.lstrip("@"))
             return
         self._storage.pop(key, None)
         parent = self._parent

@@ -23,6 +23,7 @@ from ._convert import (
     type_name,
 )
 from ._errors import BehaviorTreeError, ScriptSyntaxError, TreeLoadError
+from ._limits import shown
 from ._manifest import NodeManifest
 from ._ports import PortDirection, PortInfo, blackboard_pointer
 from ._status import NodeType
@@ -109,7 +110,7 @@ class TreeBuilder:
         if depth > limits.max_depth:
             self._report(
                 f"BehaviorTree '{tree_id}' nests nodes {depth} deep with its SubTrees expanded "
-                f"(SubTree chain {' -> '.join(chain)}), more than the limit of "
+                f"(SubTree chain {_chain_text(chain)}), more than the limit of "
                 f"{limits.max_depth} (LoadLimits.max_depth); flatten the chain", file, line,
             )  # fmt: skip
             return False
@@ -356,7 +357,7 @@ class TreeBuilder:
         except (ValueError, TypeError, RecursionError) as exc:
             self._report(
                 f"node '{name}': port '{port.name}' expects {port.type_name}, "
-                f"cannot convert '{raw}': {exc}; write {_example(port.type)}",
+                f"cannot convert {shown(raw)}: {exc}; write {_example(port.type)}",
                 file, element.line,
             )  # fmt: skip
             return _INVALID
@@ -475,6 +476,12 @@ class TreeBuilder:
             return
         typed_by = f'the SubTree literal {internal}="{text}" (line {element.line})'
         blackboard.set_local(internal, number, kind, typed_by)
+
+
+def _chain_text(chain: tuple[str, ...]) -> str:
+    if len(chain) <= 8:
+        return " -> ".join(chain)
+    return " -> ".join((*chain[:4], f"... {len(chain) - 6} more ...", *chain[-2:]))
 
 
 _INVALID: Any = object()  # a value that could not be read (its problem was reported)

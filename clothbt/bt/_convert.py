@@ -16,6 +16,7 @@ import typing
 from collections.abc import Callable, Mapping
 from typing import Any
 
+from ._limits import MAX_JSON_NESTING
 from ._status import NodeStatus
 
 Converter = Callable[[str], Any]
@@ -90,9 +91,37 @@ def _sequence_converter(item: Converter, kind: type) -> Converter:
     return convert
 
 
+def json_nesting(text: str) -> int:
+    """How deeply brackets nest in JSON text (outside strings)."""
+    depth = deepest = 0
+    in_string = escaped = False
+    for char in text:
+        if in_string:
+            if escaped:
+                escaped = False
+            elif char == "\\":
+                escaped = True
+            elif char == '"':
+                in_string = False
+        elif char == '"':
+            in_string = True
+        elif char in "[{":
+            depth += 1
+            deepest = max(deepest, depth)
+        elif char in "]}":
+            depth -= 1
+    return deepest
+
+
 def _json_wrapper(type_: Any, inner: Converter | None) -> Converter:
     def convert(text: str) -> Any:
         if text.startswith("json:"):
+            nesting = json_nesting(text)
+            if nesting > MAX_JSON_NESTING:
+                raise ValueError(
+                    f"the json literal nests {nesting} levels deep, more than the limit of "
+                    f"{MAX_JSON_NESTING}"
+                )
             try:
                 value = json.loads(text[5:])
             except json.JSONDecodeError as exc:

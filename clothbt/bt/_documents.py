@@ -61,7 +61,7 @@ class DocumentLoader:
         try:
             resolved = resolve(path)
         except FileProblem as exc:
-            self._report(str(exc), None, None)
+            self._report(str(exc), str(path), None)
             return []
         self.folder = resolved.parent
         return self._file(path, resolved, (), None, None)
@@ -74,7 +74,7 @@ class DocumentLoader:
         try:
             text = read_tree_file(path, self.limits.max_file_bytes)
         except FileProblem as exc:
-            self._report(str(exc), parent, line)
+            self._report(str(exc), parent or str(path), line)
             return []
         return self._document(text, str(path), (*chain, resolved))
 

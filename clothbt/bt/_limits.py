@@ -38,8 +38,19 @@ MAX_MESSAGE = 2_000  # characters of an error message (longer ones are cut, mark
 
 
 def capped(message: str, limit: int = MAX_MESSAGE) -> str:
-    """`message`, cut to `limit` characters with the number of characters left out."""
+    """`message` in at most about `limit` characters: its start and its end (where the fix
+    is), with the number of characters left out between them."""
     if len(message) <= limit:
         return message
-    keep = max(limit - 40, 0)
-    return f"{message[:keep]}... [{len(message) - keep} more characters]"
+    tail = limit // 4
+    head = max(limit - tail - 40, 0)
+    left_out = len(message) - head - tail
+    return f"{message[:head]} [... {left_out} characters ...] {message[-tail:]}"
+
+
+def shown(text: str, limit: int = 80) -> str:
+    """`text` quoted for a message, shortened in the middle when long."""
+    if len(text) <= limit:
+        return f"'{text}'"
+    half = limit // 2
+    return f"'{text[:half]}...{text[-half // 2 :]}' ({len(text)} characters)"

@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from ._blackboard import Blackboard
+from ._builder import TreeDefinition, _local_size
 from ._clock import ManualClock
 from ._config import TreeContext
 from ._documents import DocumentLoader
@@ -33,8 +34,11 @@ def check_file(
         if problems and not registered:
             return _located(problems, path)
         chosen = factory._chosen_tree(tree_id, problems)
-        own = [t for t in registered if factory._trees[t].file == str(path)]
-        for candidate in dict.fromkeys([*([chosen] if chosen else []), *own]):
+        # The tree run would create, then the file's trees it does not call (those it
+        # calls were checked in place, with the values it passes).
+        called = reachable(factory._trees, chosen) if chosen else set()
+        own = [t for t in registered if factory._trees[t].file == str(path) and t not in called]
+        for candidate in [*([chosen] if chosen else []), *own]:
             context = TreeContext(ManualClock(), factory._enums, None, factory.limits)
             builder = factory._builder(context, problems)
             if builder.measure(candidate):
@@ -42,6 +46,21 @@ def check_file(
     finally:
         factory._trees, factory._subtree_models, factory._main = saved
     return _located(problems, path)
+
+
+def reachable(trees: dict[str, TreeDefinition], tree_id: str) -> set[str]:
+    """`tree_id` and every tree it calls, directly or not."""
+    seen = {tree_id}
+    pending = [tree_id]
+    while pending:
+        definition = trees.get(pending.pop())
+        if definition is None:
+            continue
+        for callee, _ in _local_size(definition.element)[2]:
+            if callee not in seen:
+                seen.add(callee)
+                pending.append(callee)
+    return seen
 
 
 def _located(problems: list[TreeLoadError], path: Path) -> list[TreeLoadError]:

@@ -13,6 +13,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from .._blackboard import _MISSING  # an entry's value before its first write
+from .._limits import MAX_SCRIPT_STRING
 from . import _operators as ops
 from ._access import reader, unreadable
 from ._assign import compile_assignment
@@ -146,9 +147,9 @@ def _generic_binary(node: Binary) -> Evaluator:
         def join(env: ScriptEnvironment) -> Any:
             a = left(env)
             b = right(env)
-            if type(a) is str and type(b) is str:
+            if type(a) is str and type(b) is str and len(a) + len(b) <= MAX_SCRIPT_STRING:
                 return a + b
-            return concat(a, b)
+            return concat(a, b)  # converts numbers, refuses strings over the limit
 
         return join
 

@@ -15,6 +15,7 @@ import re
 from collections.abc import Callable, Mapping
 
 from .._errors import ScriptRuntimeError
+from .._limits import MAX_SCRIPT_STRING
 from ._lexer import INT64_MAX, INT64_MIN
 
 # Exact types whose Python arithmetic and comparisons already mean what BT.CPP's do;
@@ -136,7 +137,7 @@ ARITHMETIC: dict[str, Callable[[Number, Number], Number]] = {
 def arithmetic(op: str, left: object, right: object) -> object:
     """``+ - * /`` on numbers; ``+`` also joins two strings."""
     if op == "+" and isinstance(left, str) and isinstance(right, str):
-        return left + right
+        return joined(left, right)
     a = as_number(left)
     b = as_number(right)
     if a is None or b is None:
@@ -156,6 +157,17 @@ def concat(left: object, right: object) -> str:
     if a is None or b is None:
         raise ScriptRuntimeError(
             f"operator '..' needs strings or numbers, got {describe(left)} and {describe(right)}"
+        )
+    return joined(a, b)
+
+
+def joined(a: str, b: str) -> str:
+    """a + b, refused past MAX_SCRIPT_STRING characters (a script doubling a string in a
+    loop would otherwise fill the memory, and then every log that records it)."""
+    if len(a) + len(b) > MAX_SCRIPT_STRING:
+        raise ScriptRuntimeError(
+            f"a string of {len(a) + len(b):,} characters is longer than the limit of "
+            f"{MAX_SCRIPT_STRING:,} a script may build; keep large data out of the blackboard"
         )
     return a + b
 
