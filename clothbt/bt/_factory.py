@@ -169,7 +169,7 @@ class BehaviorTreeFactory:
             known = ", ".join(self._trees) or "none"
             error = TreeLoadError(
                 f"no BehaviorTree has the ID '{tree_id}' (defined: {known})"
-                + (close_matches(tree_id, self._trees) or "; pass one of the defined IDs"),
+                + (close_matches(tree_id, self._trees) or "; pass one of the defined IDs (--tree ID)"),
                 file=main.file,
             )  # fmt: skip
         elif not self._trees:
