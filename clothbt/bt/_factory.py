@@ -168,8 +168,8 @@ class BehaviorTreeFactory:
                 return tree_id
             known = ", ".join(self._trees) or "none"
             error = TreeLoadError(
-                f"no BehaviorTree has the ID '{tree_id}' (defined: {known})"
-                + (close_matches(tree_id, self._trees) or "; pass one of the defined IDs (--tree ID)"),
+                f"BehaviorTree '{tree_id}' is not registered (known: {known})"
+                + close_matches(tree_id, self._trees),
                 file=main.file,
             )  # fmt: skip
         elif not self._trees:

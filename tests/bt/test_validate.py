@@ -167,7 +167,7 @@ def test_the_tree_given_by_id_is_checked_as_run_would(tmp_path):
     assert factory().check_file(path, "Sub") == []
     problems = factory().check_file(path, "Subb")
     assert problems[0].describe() == (
-        f"{path}: no BehaviorTree has the ID 'Subb' (defined: Main, Sub); did you mean 'Sub'?"
+        f"{path}: BehaviorTree 'Subb' is not registered (known: Main, Sub); did you mean 'Sub'?"
     )
     with pytest.raises(TreeLoadError) as info:
         factory().create_tree_from_file(path, tree_id="Subb")
