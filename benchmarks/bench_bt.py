@@ -6,7 +6,9 @@ T1 a Sequence of 100 AlwaysSuccess; T2 a balanced depth-4 fan-out-6 tree of Sequ
 (1,555 nodes); T3 a ReactiveSequence of 9 AlwaysSuccess and a leaf that stays RUNNING;
 T4 a Sequence of 50 Script nodes `x := x + 1`. A node-tick is one call of a node's
 execute_tick(); the time per tick of the root is divided by the number of nodes ticked.
-Every row is the best of --repeat runs (other load on the machine only adds time).
+Every row is the best of --repeat runs (other load on the machine only adds time). The
+plain-Python floor is measured in the same run: a hand-written Sequence over 100 distinct
+trivial functions, `if f() != 1: return 2`, per call; each row prints its ratio to it.
 Reference on the same 2-core machine: BehaviorTree.CPP 4.10 150-175 ns (T1-T3), 455 ns
 (T4), 1.2 ms per 1,000-node load; py_trees 2.6 4.3-6.1 us per node-tick.
 """
@@ -77,6 +79,29 @@ def ns_per_node_tick(xml: str, nodes_per_tick: int, repeat: int) -> float:
     return min(samples)
 
 
+def floor_ns_per_call(repeat: int) -> float:
+    """The plain-Python floor: a Sequence written by hand over 100 distinct trivial
+    functions (`if f() != 1: return 2`), in ns per function call."""
+    namespace: dict = {}
+    exec("\n".join(f"def f{i}():\n    return 1" for i in range(100)), namespace)
+    functions = [namespace[f"f{i}"] for i in range(100)]
+
+    def sequence() -> int:
+        for f in functions:
+            if f() != 1:
+                return 2
+        return 1
+
+    runs = 2000
+    samples = []
+    for _ in range(repeat):
+        start = time.perf_counter_ns()
+        for _ in range(runs):
+            sequence()
+        samples.append((time.perf_counter_ns() - start) / (runs * 100))
+    return min(samples)
+
+
 def load_ms_per_1000_nodes(repeat: int) -> float:
     """A Sequence of 100 Sequences of 9 AlwaysSuccess: 1,001 nodes."""
     group = "<Sequence>" + "<AlwaysSuccess/>" * 9 + "</Sequence>"
@@ -101,13 +126,18 @@ def main() -> None:
         ("T3 ReactiveSequence, 9 AlwaysSuccess + RUNNING leaf", *t3()),
         ("T4 Sequence of 50 Script `x := x + 1`", *t4()),
     ]
-    print(f"{'benchmark':<52} {'ns/node-tick':>12}")
-    print("-" * 65)
+    floor = floor_ns_per_call(args.repeat)
+    targets = {"T1": 5.0, "T2": 5.0, "T3": 5.0, "T4": 12.0}
+    print(f"{'benchmark':<52} {'ns/node-tick':>12} {'x floor':>8} {'target':>7}")
+    print("-" * 82)
+    print(f"{'plain-Python floor (100 functions, per call)':<52} {floor:>12.0f} {1.0:>8.2f}")
     for label, xml, nodes in rows:
-        print(f"{label:<52} {ns_per_node_tick(xml, nodes, args.repeat):>12.0f}")
-    print(f"{'load a 1,000-node XML (ms per 1,000 nodes)':<52} "
-          f"{load_ms_per_1000_nodes(args.repeat):>12.2f}")  # fmt: skip
-
+        ns = ns_per_node_tick(xml, nodes, args.repeat)
+        target = targets[label[:2]]
+        print(f"{label:<52} {ns:>12.0f} {ns / floor:>8.2f} {target:>6.0f}x")
+    load = load_ms_per_1000_nodes(args.repeat)
+    print(f"{'load a 1,000-node XML (ms per 1,000 nodes)':<52} {load:>12.2f} {'':>8} "
+          f"{'1.5 ms':>7}")  # fmt: skip
 
 if __name__ == "__main__":
     main()

@@ -10,11 +10,19 @@ from __future__ import annotations
 import difflib
 import enum
 import typing
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
+from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from ._blackboard import Blackboard
-from ._config import CONDITION_ATTRIBUTES, Conditions, InputBinding, NodeConfig, TreeContext
+from ._config import (
+    CONDITION_ATTRIBUTES,
+    EXPLICIT_TAGS,
+    Conditions,
+    InputBinding,
+    NodeConfig,
+    TreeContext,
+)
 from ._convert import (
     converts_strings,
     make_converter,
@@ -25,14 +33,14 @@ from ._convert import (
 from ._errors import BehaviorTreeError, ScriptSyntaxError, TreeLoadError
 from ._limits import shown
 from ._manifest import NodeManifest
+from ._node import ControlNode
 from ._ports import PortDirection, PortInfo, blackboard_pointer
 from ._status import NodeType
-from ._xml import XmlElement
+from ._xml import MAX_DEPTH, XmlElement
 
 if TYPE_CHECKING:
     from ._node import TreeNode
 
-EXPLICIT_TAGS = {"Action", "Condition", "Control", "Decorator", "SubTree"}
 IGNORED_ATTRIBUTES = frozenset({"ID", "name", "_uid", "_fullpath", "_description"})
 _SUBTREE = NodeType.SUBTREE
 _CONDITIONS_BY_LOWER = {c.lower(): c for c in CONDITION_ATTRIBUTES}
@@ -52,12 +60,18 @@ def close_matches(word: str, candidates: Iterable[str]) -> str:
 
 
 class TreeDefinition:
-    __slots__ = ("element", "file", "id")
+    """A registered <BehaviorTree>. `simple` when its document calls no SubTree and is too
+    small to exceed the node limit: then `measure` has nothing to count."""
 
-    def __init__(self, tree_id: str, element: XmlElement, file: str | None):
+    __slots__ = ("element", "file", "id", "simple")
+
+    def __init__(
+        self, tree_id: str, element: XmlElement, file: str | None, simple: bool = False
+    ):
         self.id = tree_id
         self.element = element
         self.file = file
+        self.simple = simple
 
 
 class TreeBuilder:
@@ -85,6 +99,7 @@ class TreeBuilder:
         self.problems = problems
         self.nodes: list[TreeNode] = []
         self._uid = 0
+        self._plain_manifests: dict[str, NodeManifest] | None = None
 
     def _report(self, message: str, file: str | None, line: int | None) -> None:
         error = TreeLoadError(message, file=file, line=line)
@@ -97,8 +112,10 @@ class TreeBuilder:
         """Check, before building, that the tree with every SubTree expanded stays within
         the context's limits (node count, nesting depth). False when it does not."""
         limits = self.context.limits
-        size, depth, chain = expanded_size(self.trees, tree_id)
         definition = self.trees.get(tree_id)
+        if definition is not None and definition.simple and limits.max_depth >= MAX_DEPTH:
+            return True  # no SubTree to expand, fewer elements than max_nodes, XML depth-bound
+        size, depth, chain = expanded_size(self.trees, tree_id)
         file, line = (definition.file, definition.element.line) if definition else (None, None)
         if size > limits.max_nodes:
             self._report(
@@ -121,8 +138,8 @@ class TreeBuilder:
         return self._build_tree(tree_id, blackboard, tree_id, (), None, None)
 
     def _build_tree(
-        self, tree_id: str, blackboard: Blackboard, path: str, stack: tuple[str, ...],
-        file: str | None, line: int | None,
+        self, tree_id: str, blackboard: Blackboard, parent: NodeConfig | str,
+        stack: tuple[str, ...], file: str | None, line: int | None,
     ) -> TreeNode | None:  # fmt: skip
         definition = self.trees.get(tree_id)
         if definition is None:
@@ -144,17 +161,20 @@ class TreeBuilder:
                 f"{len(element.children)}; wrap the children in a <Sequence>",
                 definition.file, element.line,
             )  # fmt: skip
-            self._detached(element.children, blackboard, path, (*stack, tree_id), definition.file)
+            self._detached(
+                element.children, blackboard, parent, (*stack, tree_id), definition.file
+            )
             return None
         return self._build_node(
-            element.children[0], blackboard, path, (*stack, tree_id), definition.file
+            element.children[0], blackboard, parent, None, (*stack, tree_id), definition.file
         )
 
     # -- nodes -------------------------------------------------------------------------
     def _build_node(
-        self, element: XmlElement, blackboard: Blackboard, parent_path: str,
-        stack: tuple[str, ...], file: str | None, segment: str | None = None,
+        self, element: XmlElement, blackboard: Blackboard, parent: NodeConfig | str,
+        index: int | None, stack: tuple[str, ...], file: str | None,
     ) -> TreeNode | None:  # fmt: skip
+        """The node of `element`, child number `index` of `parent` (None: a tree's root)."""
         tag = element.tag
         node_id = tag
         manifest = None
@@ -165,22 +185,30 @@ class TreeBuilder:
         if manifest is None:
             manifest, node_id = self._explicit_manifest(element, file)
             if manifest is None:
-                self._detached(element.children, blackboard, parent_path, stack, file)
+                self._detached(element.children, blackboard, parent, stack, file)
                 return None
+        attributes = element.attrib
         if tag == "SubTree":
-            node_id = element.attrib.get("ID") or ""
-        name = element.attrib.get("name", node_id)
-        path = f"{parent_path}/{segment or name}"
+            node_id = attributes.get("ID") or ""
+        name = attributes.get("name", node_id) if attributes else node_id
+        where = (parent, index, name, element)
+        children = element.children
         low, high = manifest.children_range
-        count = len(element.children)
+        count = len(children)
         children_ok = low <= count and (high is None or count <= high)
         if not children_ok:
             self._report_children(manifest, node_id, element, file)
         node = None
         try:
             if manifest.type is _SUBTREE:
-                return self._build_subtree(node_id, name, path, element, blackboard, stack, file)
-            config = self._config(manifest, name, path, element, blackboard, file, ())
+                return self._build_subtree(node_id, name, where, element, blackboard, stack, file)
+            if attributes or manifest.ports:
+                config = self._config(manifest, name, where, element, blackboard, file, ())
+            else:  # the common node: nothing to bind
+                self._uid += 1
+                config = NodeConfig(blackboard, manifest, self.context, None, self._uid, file,
+                                    element.line, _NO_INPUTS, _NO_OUTPUTS, parent, index, name,
+                                    element)  # fmt: skip
             node = manifest.builder(name, config)
         except TreeLoadError:
             raise
@@ -191,19 +219,63 @@ class TreeBuilder:
                 f"node '{name}' ({node_id}): creating it raised {type(exc).__name__}: {exc}; "
                 "fix the node class or its ports", file, element.line,
             )  # fmt: skip
-        children = element.children
         if node is None or not children_ok:
-            self._detached(children, blackboard, path, stack, file)
+            self._detached(children, blackboard, parent, stack, file)
             return None
         self.nodes.append(node)
         if children:
-            add_child = node.add_child
-            build = self._build_node
-            for child, child_segment in zip(children, _segments(children), strict=True):
-                built = build(child, blackboard, path, stack, file, child_segment)
-                if built is not None:
-                    add_child(built)
+            self._add_children(node, blackboard, stack, file)
         return node
+
+    def _add_children(
+        self, node: TreeNode, blackboard: Blackboard, stack: tuple[str, ...], file: str | None
+    ) -> None:
+        """Build the descendants of `node`, depth first (the nodes list in preorder, as
+        BT.CPP creates them). A plain element (a compact tag of a node without ports, no
+        attributes, a valid child count) is built here in a loop; any other goes through
+        `_build_node`, which checks and reports everything."""
+        plain = self._plain_manifests
+        if plain is None:
+            plain = self._plain_manifests = {
+                m.id: m for m in self.manifests.values()
+                if not m.ports and m.type is not _SUBTREE and m.builder is not None
+            }  # fmt: skip
+        context = self.context
+        append_node = self.nodes.append
+        build = self._build_node
+        pending = [(node.config, _adder(node), enumerate(node.config.element.children))]
+        while pending:
+            parent_config, add, children = pending[-1]
+            for index, element in children:
+                manifest = plain.get(element.tag)
+                grandchildren = element.children
+                if manifest is not None and not element.attrib:
+                    low, high = manifest.children_range
+                    count = len(grandchildren)
+                    if low <= count and (high is None or count <= high):
+                        self._uid += 1
+                        name = element.tag
+                        config = NodeConfig(blackboard, manifest, context, None, self._uid,
+                                            file, element.line, _NO_INPUTS, _NO_OUTPUTS,
+                                            parent_config, index, name, element)  # fmt: skip
+                        try:
+                            child = manifest.builder(name, config)
+                        except Exception:  # reported by _build_node, which tries again
+                            child = build(element, blackboard, parent_config, index, stack, file)
+                            if child is not None:
+                                add(child)
+                            continue
+                        append_node(child)
+                        add(child)
+                        if grandchildren:  # depth first: this child's children next
+                            pending.append((config, _adder(child), enumerate(grandchildren)))
+                            break
+                        continue
+                child = build(element, blackboard, parent_config, index, stack, file)
+                if child is not None:
+                    add(child)
+            else:
+                pending.pop()
 
     def _explicit_manifest(
         self, element: XmlElement, file: str | None
@@ -228,14 +300,14 @@ class TreeBuilder:
         return manifest, node_id
 
     def _detached(
-        self, children: list[XmlElement], blackboard: Blackboard, path: str,
+        self, children: list[XmlElement], blackboard: Blackboard, parent: NodeConfig | str,
         stack: tuple[str, ...], file: str | None,
     ) -> None:  # fmt: skip
         """Children of an element that could not be built: only checked, for validate."""
         if self.problems is None:
             return
-        for child, segment in zip(children, _segments(children), strict=True):
-            self._build_node(child, blackboard, path, stack, file, segment)
+        for child in children:
+            self._build_node(child, blackboard, parent, None, stack, file)
 
     def _report_children(
         self, manifest: NodeManifest, node_id: str, element: XmlElement, file: str | None
@@ -258,16 +330,14 @@ class TreeBuilder:
 
     # -- ports and conditions ----------------------------------------------------------
     def _config(
-        self, manifest: NodeManifest, name: str, path: str, element: XmlElement,
+        self, manifest: NodeManifest, name: str, where: tuple, element: XmlElement,
         blackboard: Blackboard, file: str | None, extra_allowed: Iterable[str],
     ) -> NodeConfig:  # fmt: skip
         ports = manifest.ports
         attributes = element.attrib
         self._uid += 1
-        config = NodeConfig(blackboard, manifest, self.context, path, self._uid,
-                            file=file, line=element.line)  # fmt: skip
-        if not ports and not attributes:  # the common leaf: nothing to bind
-            return config
+        config = NodeConfig(blackboard, manifest, self.context, None, self._uid, file,
+                            element.line, {}, {}, *where)  # fmt: skip
         for attribute in attributes:
             if attribute in ports or attribute in _ALWAYS_ALLOWED or attribute in extra_allowed:
                 continue
@@ -386,7 +456,7 @@ class TreeBuilder:
 
     # -- SubTree -----------------------------------------------------------------------
     def _build_subtree(
-        self, tree_id: str, name: str, path: str, element: XmlElement,
+        self, tree_id: str, name: str, where: tuple, element: XmlElement,
         parent_blackboard: Blackboard, stack: tuple[str, ...], file: str | None,
     ) -> TreeNode | None:  # fmt: skip
         manifest = self.manifests["SubTree"]
@@ -436,13 +506,13 @@ class TreeBuilder:
                 child_blackboard.add_subtree_remapping(internal, internal if key == "=" else key)
                 continue
             self._subtree_literal(child_blackboard, internal, value, model, name, element, file)
-        config = self._config(manifest, name, path, element, parent_blackboard, file,
+        config = self._config(manifest, name, where, element, parent_blackboard, file,
                               extra_allowed=[*remap, "_autoremap"])  # fmt: skip
         node = manifest.builder(name, config)
         node.subtree_id = tree_id
         node.subtree_blackboard = child_blackboard
         self.nodes.append(node)
-        root = self._build_tree(tree_id, child_blackboard, path, stack, file, element.line)
+        root = self._build_tree(tree_id, child_blackboard, config, stack, file, element.line)
         if root is not None:
             node.add_child(root)
         return node
@@ -484,7 +554,17 @@ def _chain_text(chain: tuple[str, ...]) -> str:
     return " -> ".join((*chain[:4], f"... {len(chain) - 6} more ...", *chain[-2:]))
 
 
+def _adder(node: TreeNode) -> Callable[[TreeNode], None]:
+    """How to attach a child to `node` (a ControlNode's list append, without the call)."""
+    if type(node).add_child is ControlNode.add_child:
+        return node.children.append  # type: ignore[attr-defined]
+    return node.add_child  # type: ignore[attr-defined]
+
+
 _INVALID: Any = object()  # a value that could not be read (its problem was reported)
+# The bindings of a node without ports or attributes (shared: nothing writes them).
+_NO_INPUTS: Mapping[str, InputBinding] = MappingProxyType({})
+_NO_OUTPUTS: Mapping[str, str] = MappingProxyType({})
 
 
 def _example(port_type: Any) -> str:
@@ -556,21 +636,3 @@ def _local_size(tree: XmlElement) -> tuple[int, int, list[tuple[str, int]]]:
 def _types_entries(port_type: Any) -> bool:
     """Typed ports give their entries a type; str ports read any value (as text in BT.CPP)."""
     return port_type is not None and port_type is not str
-
-
-def _segments(children: list[XmlElement]) -> list[str]:
-    """Path segments of siblings: the name, with [index] where siblings share a name."""
-    names = []
-    for child in children:
-        attrib = child.attrib
-        name = attrib.get("name")
-        if name is None:
-            name = attrib.get("ID", child.tag) if child.tag in EXPLICIT_TAGS else child.tag
-        names.append(name)
-    seen: set[str] = set()
-    duplicated: set[str] = set()
-    for n in names:
-        (duplicated if n in seen else seen).add(n)
-    if not duplicated:
-        return names
-    return [f"{n}[{i}]" if n in duplicated else n for i, n in enumerate(names)]

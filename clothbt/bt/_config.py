@@ -134,26 +134,88 @@ CONDITION_ATTRIBUTES = PRE_CONDITIONS + POST_CONDITIONS
 
 
 class NodeConfig:
-    """Everything a node instance is configured with (built by the factory)."""
+    """Everything a node instance is configured with (built by the factory).
 
-    __slots__ = ("blackboard", "conditions", "context", "file", "inputs", "line", "manifest",
-                 "outputs", "path", "uid")  # fmt: skip
+    The node's path is made when first asked for (most never are): from its parent's
+    path (`parent`: the parent's NodeConfig, or the text that starts the path) and its
+    name, with `[index]` where siblings share a name (`element` holds the XML of a node's
+    children, for its children's paths).
+    """
+
+    __slots__ = ("_child_segments", "_index", "_name", "_parent", "_path", "blackboard",
+                 "conditions", "context", "element", "file", "inputs", "line", "manifest",
+                 "outputs", "uid")  # fmt: skip
 
     def __init__(
         self, blackboard: Blackboard, manifest: NodeManifest, context: TreeContext,
-        path: str = "", uid: int = 0, file: str | None = None, line: int | None = None,
+        path: str | None = "", uid: int = 0, file: str | None = None, line: int | None = None,
+        inputs: Mapping[str, InputBinding] | None = None, outputs: Mapping[str, str] | None = None,
+        parent: NodeConfig | str = "", index: int | None = None, name: str = "",
+        element: Any = None,
     ):  # fmt: skip
         self.blackboard = blackboard
         self.manifest = manifest
         self.context = context
-        self.path = path
+        self._path = path
+        self._parent = parent
+        self._index = index
+        self._name = name
+        self.element = element
         self.uid = uid
         self.file = file
         self.line = line
-        self.inputs: dict[str, InputBinding] = {}
-        self.outputs: dict[str, str] = {}
+        # Where each input port reads from, and the key each output port writes.
+        self.inputs: Any = {} if inputs is None else inputs
+        self.outputs: Any = {} if outputs is None else outputs
         self.conditions: Conditions | None = None
 
     @property
     def registration_id(self) -> str:
         return self.manifest.id
+
+    @property
+    def path(self) -> str:
+        """The node's names from the root: ``Main/Sequence/Script[0]``."""
+        path = self._path
+        if path is None:
+            parent = self._parent
+            if isinstance(parent, str):
+                path = f"{parent}/{self._name}"
+            else:
+                segment = self._name if self._index is None else parent._segment(self._index)
+                path = f"{parent.path}/{segment}"
+            self._path = path
+        return path
+
+    @path.setter
+    def path(self, value: str) -> None:
+        self._path = value
+
+    def _segment(self, index: int) -> str:
+        """The path segment of this node's child number `index`."""
+        try:
+            segments = self._child_segments
+        except AttributeError:  # first use: not set at construction (most never need it)
+            segments = self._child_segments = sibling_segments(self.element.children)
+        return segments[index]
+
+
+EXPLICIT_TAGS = frozenset({"Action", "Condition", "Control", "Decorator", "SubTree"})
+
+
+def sibling_segments(children: list[Any]) -> list[str]:
+    """Path segments of siblings: the name, with [index] where siblings share a name."""
+    names = []
+    for child in children:
+        attrib = child.attrib
+        name = attrib.get("name")
+        if name is None:
+            name = attrib.get("ID", child.tag) if child.tag in EXPLICIT_TAGS else child.tag
+        names.append(name)
+    seen: set[str] = set()
+    duplicated: set[str] = set()
+    for n in names:
+        (duplicated if n in seen else seen).add(n)
+    if not duplicated:
+        return names
+    return [f"{n}[{i}]" if n in duplicated else n for i, n in enumerate(names)]

@@ -155,6 +155,8 @@ class DocumentLoader:
         base = Path(file).parent if file else Path.cwd()
         pending: dict[str, TreeDefinition] = {}
         trees = [c for c in root.children if c.tag == "BehaviorTree"]
+        # An element takes at least 4 characters ("<a/>"): a bound on the node count.
+        simple = "SubTree" not in text and len(text) // 4 <= self.limits.max_nodes
         for element in root.children:
             if element.tag == "include":
                 registered += self._include(element, base, chain, file)
@@ -171,7 +173,7 @@ class DocumentLoader:
                         "rename one of them", file, element.line,
                     )  # fmt: skip
                     continue
-                pending[tree_id] = TreeDefinition(tree_id, element, file)
+                pending[tree_id] = TreeDefinition(tree_id, element, file, simple)
                 registered.append(tree_id)
             elif element.tag == "TreeNodesModel":
                 self._models(element, file)

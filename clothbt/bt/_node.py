@@ -6,13 +6,19 @@ post-conditions (_onSuccess/_onFailure/_post) and notifies observers. A node tha
 SKIPPED keeps its IDLE status and tells its parent SKIPPED. `halt_node()` is what
 parents call to interrupt a RUNNING node: `halt()` then the _onHalted script.
 
-The fast path (no conditions, no observer) does no allocation, formatting or logging.
+The tick entry point is chosen per node instance (`_refresh_tick_path`): the class's
+`execute_tick` is the fast path (no conditions, no observer: no allocation, formatting
+or logging); a node with conditions, observers or a tick monitor gets the full path as
+an instance attribute `execute_tick`. A hook that must see every tick of one node (a
+breakpoint) installs itself with `_set_tick_entry(entry)`, so nodes without one pay
+nothing; `entry()` is then called instead of the node's own path, which it may call
+(`node._execute_tick_full()`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar, NoReturn
 
 from ._errors import BehaviorTreeError, LogicError, NodeTickError, PortError
 from ._ports import PortInfo
@@ -36,6 +42,15 @@ class TreeNode:
     children_range: ClassVar[tuple[int, int | None]] = (0, 0)
     # Sync nodes may not return RUNNING.
     _may_run: ClassVar[bool] = True
+    # `_plain` (per instance) is True while the node's entry point is TreeNode.execute_tick
+    # itself: the loops of the busiest controls then call tick() and store the status in
+    # place of that call (the same steps, one Python call less per child). It is False on
+    # the full path and for kinds with their own execute_tick (`_plain_kind`).
+    _plain_kind: ClassVar[bool] = True
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        cls._plain_kind = cls.execute_tick is TreeNode.execute_tick
 
     def __init__(self, name: str, config: NodeConfig):
         self.name = name
@@ -45,7 +60,10 @@ class TreeNode:
         self._inputs = config.inputs
         self._observer: StatusObserver | None = None
         self._monitor: TickMonitor | None = None
-        self._slow = config.conditions is not None
+        self._plain = self._plain_kind  # an instance attribute: read for every child tick
+        if config.conditions is not None:
+            self.execute_tick = self._execute_tick_full  # type: ignore[method-assign]
+            self._plain = False
 
     # -- declaration -------------------------------------------------------------------
     @classmethod
@@ -185,8 +203,7 @@ class TreeNode:
 
     # -- execution ---------------------------------------------------------------------
     def execute_tick(self) -> NodeStatus:
-        if self._slow:
-            return self._execute_tick_full()
+        """Tick the node (the fast path: see the module docstring for the full one)."""
         try:
             status = self.tick()
         except Exception as exc:
@@ -265,9 +282,44 @@ class TreeNode:
     def _set_observers(self, observer: StatusObserver | None, monitor: TickMonitor | None) -> None:
         self._observer = observer
         self._monitor = monitor
-        self._slow = (
-            observer is not None or monitor is not None or self.config.conditions is not None
+        self._refresh_tick_path()
+
+    @property
+    def _slow(self) -> bool:
+        """True when ticks take the full path (conditions, observers or a monitor)."""
+        return (
+            self._observer is not None
+            or self._monitor is not None
+            or self.config.conditions is not None
         )
+
+    def _set_tick_entry(self, entry: Callable[[], NodeStatus] | None) -> None:
+        """Tick this node through `entry` (a hook), or as before with None."""
+        if entry is None:
+            self.__dict__.pop("_tick_entry", None)
+        else:
+            self._tick_entry = entry
+        self._refresh_tick_path()
+
+    def _refresh_tick_path(self) -> None:
+        """Make `execute_tick` the fast path, the full one, or a hook's, as this node needs."""
+        entry = self.__dict__.get("_tick_entry")
+        if entry is not None:
+            self.execute_tick = entry  # type: ignore[method-assign]
+            self._plain = False
+        elif self._slow:
+            self.execute_tick = self._execute_tick_full  # type: ignore[method-assign]
+            self._plain = False
+        else:
+            self.__dict__.pop("execute_tick", None)
+            self._plain = self._plain_kind
+
+    def _raise_tick_error(self, exc: Exception) -> NoReturn:
+        """What execute_tick does with an exception of tick(), for the inlined loops."""
+        err = self._tick_error(exc)
+        if err is exc:
+            raise exc
+        raise err from exc
 
 
 class ActionNodeBase(TreeNode):
@@ -291,6 +343,31 @@ class ConditionNode(TreeNode):
 
 class StatefulActionNode(ActionNodeBase):
     """An action that may take many ticks: on_start, then on_running until done; on_halted."""
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        if cls.tick is not StatefulActionNode.tick:  # a subclass with its own tick()
+            cls.execute_tick = TreeNode.execute_tick  # type: ignore[method-assign]
+        super().__init_subclass__(**kwargs)
+
+    def execute_tick(self) -> NodeStatus:
+        """The fast path, with tick() inlined: on_start or on_running, once per tick."""
+        status = self._status
+        try:
+            if status is IDLE:
+                status = self.on_start()
+            elif status is RUNNING:
+                status = self.on_running()
+            else:
+                return status
+        except Exception as exc:
+            err = self._tick_error(exc)
+            if err is exc:
+                raise
+            raise err from exc
+        if status is RUNNING or status is SUCCESS or status is FAILURE:
+            self._status = status
+            return status
+        return self._unusual_status(status)
 
     def on_start(self) -> NodeStatus:
         raise NotImplementedError(f"{type(self).__name__}.on_start() is not implemented")
@@ -322,7 +399,7 @@ class ControlNode(TreeNode):
     children_range = (1, None)
 
     def __init__(self, name: str, config: NodeConfig):
-        super().__init__(name, config)
+        TreeNode.__init__(self, name, config)
         self.children: list[TreeNode] = []
 
     def add_child(self, child: TreeNode) -> None:
@@ -335,10 +412,18 @@ class ControlNode(TreeNode):
         child.reset_status()
 
     def reset_children(self) -> None:
+        """Halt the RUNNING children, then set every child IDLE (BT.CPP resetChildren)."""
         for child in self.children:
-            if child._status is RUNNING:
+            status = child._status
+            if status is IDLE:
+                continue
+            if status is RUNNING:
                 child.halt_node()
-            child.reset_status()
+                child.reset_status()
+            elif child._observer is None:
+                child._status = IDLE  # reset_status() without the call: nobody to tell
+            else:
+                child.reset_status()
 
     halt_children = reset_children
 
@@ -368,9 +453,16 @@ class DecoratorNode(TreeNode):
 
     def reset_child(self) -> None:
         child = self.child
-        if child._status is RUNNING:
+        status = child._status
+        if status is IDLE:
+            return
+        if status is RUNNING:
             child.halt_node()
-        child.reset_status()
+            child.reset_status()
+        elif child._observer is None:
+            child._status = IDLE  # reset_status() without the call: nobody to tell
+        else:
+            child.reset_status()
 
     halt_child = reset_child
 

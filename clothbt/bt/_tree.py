@@ -32,7 +32,7 @@ class Tree:
         self._context = context
         self._subscribers: list[TransitionCallback] = []
         self._monitors: list[TickCallback] = []
-        self._by_path = {node.path: node for node in nodes}
+        self._by_path: dict[str, TreeNode] | None = None  # built by the first find()
 
     @property
     def clock(self) -> Clock:
@@ -41,7 +41,14 @@ class Tree:
     # -- ticking -----------------------------------------------------------------------
     def tick_exactly_once(self) -> NodeStatus:
         """Tick the root once, even if a node asked to be woken up again at once."""
-        return self._tick_root(re_tick=False, while_running=False, sleep_time=0.0)
+        context = self._context
+        context.wake_up = False
+        context.next_deadline = None
+        root = self.root
+        status = root.execute_tick()
+        if status is SUCCESS or status is FAILURE:
+            root.reset_status()
+        return status
 
     def tick_once(self) -> NodeStatus:
         """Tick the root; tick again at once while a node emits a wake-up signal."""
@@ -96,6 +103,8 @@ class Tree:
     # -- lookup ------------------------------------------------------------------------
     def find(self, name_or_path: str) -> TreeNode:
         """The node with this path, or the only node with this name."""
+        if self._by_path is None:
+            self._by_path = {node.path: node for node in self.nodes}
         node = self._by_path.get(name_or_path)
         if node is not None:
             return node

@@ -52,25 +52,22 @@ def parse_xml(text: str, file: str | None = None) -> XmlElement:
     parser = expat.ParserCreate()
     parser.SetParamEntityParsing(expat.XML_PARAM_ENTITY_PARSING_NEVER)
     parser.buffer_text = True  # one call per text run, not per line of indentation
-    stack: list[XmlElement] = []
-    roots: list[XmlElement] = []
+    document = XmlElement("", {}, 0)  # holds the root element
+    stack: list[XmlElement] = [document]
+    push = stack.append
+    limit = MAX_DEPTH + 1
 
     def start(tag: str, attrib: dict[str, str]) -> None:
-        if len(stack) >= MAX_DEPTH:
-            raise _Reject(f"elements are nested deeper than {MAX_DEPTH} levels")
         element = XmlElement(tag, attrib, parser.CurrentLineNumber)
-        if stack:
-            stack[-1].children.append(element)
-        else:
-            roots.append(element)
-        stack.append(element)
+        stack[-1].children.append(element)
+        push(element)
+        if len(stack) > limit:
+            raise _Reject(f"elements are nested deeper than {MAX_DEPTH} levels")
 
-    def end(tag: str) -> None:
-        stack.pop()
+    end = _popper(stack)
 
     def characters(data: str) -> None:
-        if stack:
-            stack[-1].text += data
+        stack[-1].text += data
 
     def doctype(*_args) -> None:
         raise _Reject("DOCTYPE declarations are not allowed in tree files")
@@ -98,6 +95,15 @@ def parse_xml(text: str, file: str | None = None) -> XmlElement:
         raise TreeLoadError(f"malformed XML: {message}", file=file, line=exc.lineno) from None
     except (ValueError, RecursionError) as exc:
         raise TreeLoadError(f"malformed XML: {exc}", file=file) from None
-    if not roots:
+    if not document.children:
         raise TreeLoadError("the document has no root element", file=file)
-    return roots[0]
+    return document.children[0]
+
+
+def _popper(stack: list[XmlElement]):
+    pop = stack.pop
+
+    def end(tag: str) -> None:
+        pop()
+
+    return end

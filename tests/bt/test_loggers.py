@@ -130,3 +130,6 @@ def test_unsubscribed_tree_does_no_observer_work():
     logger.close()
     assert all(node._observer is None and not node._slow for node in tree.nodes
                if node.config.conditions is None)  # fmt: skip
+    # back on the fast path: no per-instance entry point, the inlined loops call tick()
+    assert all("execute_tick" not in vars(node) and node._plain == node._plain_kind
+               for node in tree.nodes if node.config.conditions is None)  # fmt: skip

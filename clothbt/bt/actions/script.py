@@ -5,6 +5,7 @@ from __future__ import annotations
 from .._node import SyncActionNode
 from .._ports import InputPort
 from .._status import SUCCESS, NodeStatus
+from ..scripting._script import FAILURES
 
 
 class Script(SyncActionNode):
@@ -15,7 +16,18 @@ class Script(SyncActionNode):
     def __init__(self, name, config):
         super().__init__(name, config)
         self._env = config.context.script_environment(config.blackboard)
+        binding = config.inputs.get("code")
+        # A literal script (the usual case) was compiled at load: run it directly.
+        self._script = binding.value if binding is not None and binding.key is None else None
+        self._run = self._script.runner if self._script is not None else None
 
     def tick(self) -> NodeStatus:
-        self.get_script("code").evaluate(self._env)
+        run = self._run
+        if run is None:
+            self.get_script("code").evaluate(self._env)
+            return SUCCESS
+        try:
+            run(self._env)
+        except FAILURES as exc:
+            raise self._script.failure(exc) from None
         return SUCCESS

@@ -10,8 +10,8 @@ from __future__ import annotations
 from typing import ClassVar
 
 from .._errors import LogicError
-from .._node import ControlNode
-from .._status import IDLE, RUNNING, SKIPPED, NodeStatus
+from .._node import ControlNode, TreeNode
+from .._status import FAILURE, IDLE, RUNNING, SKIPPED, SUCCESS, NodeStatus
 
 
 class ReactiveControl(ControlNode):
@@ -32,14 +32,38 @@ class ReactiveControl(ControlNode):
         else:
             self.set_status(RUNNING)
         decisive = self._decisive
+        go_on = self._exhausted
         all_skipped = True
         children = self.children
         for index, child in enumerate(children):
-            status = child.execute_tick()
+            if child._plain:  # child.execute_tick(), inlined (see TreeNode._plain)
+                try:
+                    status = child.tick()
+                except Exception as exc:
+                    child._raise_tick_error(exc)
+                if status is go_on:
+                    # Done for this tick: BT.CPP sets it SUCCESS, then halts it to IDLE
+                    # before the tick ends (RUNNING sibling, decision, or the end). With
+                    # no observer on a plain node, nothing sees the step between.
+                    child._status = IDLE
+                    all_skipped = False
+                    continue
+                if status is SUCCESS or status is FAILURE or (
+                    status is RUNNING and child._may_run
+                ):
+                    child._status = status
+                else:
+                    status = child._unusual_status(status)
+            else:
+                status = child.execute_tick()
             if status is RUNNING:
-                for i in range(len(children)):
-                    if i != index:
-                        self.halt_child(i)
+                # Every other child is halted (reset), as BT.CPP's haltChild(i) for i != index.
+                for other in children:
+                    if other is not child and other._status is not IDLE:
+                        if other._status is RUNNING or other._observer is not None:
+                            _halt(other)
+                        else:
+                            other._status = IDLE
                 if self._running_child == -1:
                     self._running_child = index
                 elif self.throw_if_multiple_running and self._running_child != index:
@@ -52,7 +76,8 @@ class ReactiveControl(ControlNode):
                 self.reset_children()
                 return status
             if status is SKIPPED:
-                self.halt_child(index)  # so that it can be skipped again
+                if child._status is not IDLE:  # so that it can be skipped again
+                    _halt(child)
             else:
                 all_skipped = False
         self.reset_children()
@@ -61,3 +86,10 @@ class ReactiveControl(ControlNode):
     def halt(self) -> None:
         self._running_child = -1
         super().halt()
+
+
+def _halt(child: TreeNode) -> None:
+    """BT.CPP haltChild: haltNode() if RUNNING, then IDLE."""
+    if child._status is RUNNING:
+        child.halt_node()
+    child.reset_status()

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from .._status import FAILURE, SUCCESS
-from ._ordered import OrderedControl
+from ._ordered import AsyncOrderedControl, OrderedControl
 
 
 class Fallback(OrderedControl):
@@ -16,7 +16,6 @@ class Fallback(OrderedControl):
     _exhausted = FAILURE
 
 
-class AsyncFallback(Fallback):
+class AsyncFallback(AsyncOrderedControl, Fallback):
     """Like Fallback, but returns RUNNING (with a wake-up) after each synchronous failure."""
 
-    _asynchronous = True

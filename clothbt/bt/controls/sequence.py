@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from .._status import FAILURE, SUCCESS
-from ._ordered import OrderedControl
+from ._ordered import AsyncOrderedControl, OrderedControl
 
 
 class Sequence(OrderedControl):
@@ -16,7 +16,6 @@ class Sequence(OrderedControl):
     _exhausted = SUCCESS
 
 
-class AsyncSequence(Sequence):
+class AsyncSequence(AsyncOrderedControl, Sequence):
     """Like Sequence, but returns RUNNING (with a wake-up) after each synchronous success."""
 
-    _asynchronous = True

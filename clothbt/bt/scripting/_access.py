@@ -18,7 +18,7 @@ def reader(key: str) -> Callable[[ScriptEnvironment], Any]:
         enums = env.enums
         if key in enums:
             return enums[key]
-        entry = env.blackboard.get_entry(key)
+        entry = env.storage.get(key) or env.blackboard.get_entry(key)
         if entry is not None:
             value = entry.value
             if value is not _MISSING:

@@ -68,7 +68,7 @@ def compile_assignment(node: Assign, compile_node: Compiler) -> Evaluator:
             value = rhs(env)
             if key in env.enums:
                 raise _enum_target(key, op)
-            entry = env.blackboard.get_entry(key)
+            entry = env.storage.get(key) or env.blackboard.get_entry(key)
             if entry is None:
                 entry = env.blackboard.create_entry(key)
             if entry.type is None:
@@ -85,7 +85,7 @@ def compile_assignment(node: Assign, compile_node: Compiler) -> Evaluator:
             value = rhs(env)
             if key in env.enums:
                 raise _enum_target(key, op)
-            entry = env.blackboard.get_entry(key)
+            entry = env.storage.get(key) or env.blackboard.get_entry(key)
             if entry is None:
                 raise _missing_target(key, op)
             if entry.type is None:
@@ -131,7 +131,7 @@ def _update(
     def current_of(env: ScriptEnvironment) -> tuple[Any, Any]:
         if key in env.enums:
             raise _enum_target(key, op)
-        entry = env.blackboard.get_entry(key)
+        entry = env.storage.get(key) or env.blackboard.get_entry(key)
         if entry is None or entry.value is _MISSING:
             raise unusable(entry)
         return entry, entry.value
@@ -148,15 +148,17 @@ def _update(
         c = operand_node.value
         if not (symbol == "/" and c == 0):
 
+            plus = symbol == "+"
+
             def update_by_constant(env: ScriptEnvironment) -> Any:
                 if key in env.enums:
                     raise _enum_target(key, op)
-                entry = env.blackboard.get_entry(key)
+                entry = env.storage.get(key) or env.blackboard.get_entry(key)
                 if entry is None:
                     raise unusable(entry)
                 current = entry.value
                 if type(current) in FAST_TYPES:
-                    r = fn(current, c)
+                    r = current + c if plus else fn(current, c)
                     if not INT64_MIN <= r <= INT64_MAX:
                         r = float(r)
                 elif current is _MISSING:

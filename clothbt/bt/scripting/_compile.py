@@ -95,7 +95,7 @@ def _arithmetic(node: Binary) -> Evaluator:
                 if key in enums:
                     a = enums[key]
                 else:
-                    entry = env.blackboard.get_entry(key)
+                    entry = env.storage.get(key) or env.blackboard.get_entry(key)
                     if entry is None or entry.value is _MISSING:
                         raise unreadable(key, entry)
                     a = entry.value

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import Any
 
 from .._blackboard import Blackboard
@@ -13,6 +13,9 @@ from ._compile import compile_statements
 from ._operators import as_number, describe
 from ._parser import parse_statements
 
+# What a compiled script may raise while it runs (Script.failure turns them into messages).
+FAILURES = (ScriptRuntimeError, ArithmeticError, TypeError, ValueError)
+
 
 class ScriptEnvironment:
     """Where a script runs: the blackboard of its node and the registered scripting enums.
@@ -21,11 +24,14 @@ class ScriptEnvironment:
     copied here so evaluation does not depend on the caller's mapping afterwards.
     """
 
-    __slots__ = ("blackboard", "enums")
+    __slots__ = ("blackboard", "enums", "storage")
 
     def __init__(self, blackboard: Blackboard, enums: Mapping[str, int] | None = None):
         self.blackboard = blackboard
         self.enums: dict[str, int] = dict(enums) if enums else {}
+        # The blackboard's own entries (the dict is never replaced): a script reads a key
+        # there first, and asks the blackboard (remapping, the root's @keys) only if absent.
+        self.storage = blackboard._storage
 
     def __repr__(self) -> str:
         return f"ScriptEnvironment({self.blackboard!r}, enums={self.enums!r})"
@@ -47,14 +53,22 @@ class Script:
         """Run the script; failures raise `ScriptRuntimeError` naming the script."""
         try:
             return self._run(env)
-        except ScriptRuntimeError as exc:
-            raise ScriptRuntimeError(f"Error in script '{self.source}': {exc}") from None
-        except (ArithmeticError, TypeError, ValueError) as exc:
-            # Values of foreign types (huge ints, odd numeric classes) can still fail in
-            # Python's own operators; report them like every other script error.
-            raise ScriptRuntimeError(
-                f"Error in script '{self.source}': {type(exc).__name__}: {exc}"
-            ) from exc
+        except FAILURES as exc:
+            raise self.failure(exc) from (None if isinstance(exc, ScriptRuntimeError) else exc)
+
+    @property
+    def runner(self) -> Callable[[ScriptEnvironment], Any]:
+        """The compiled script itself, for callers that catch FAILURES and report them
+        with `failure()` (one call less per evaluation than `evaluate`)."""
+        return self._run
+
+    def failure(self, exc: Exception) -> ScriptRuntimeError:
+        """The error `evaluate` raises for `exc` (one of FAILURES)."""
+        if isinstance(exc, ScriptRuntimeError):
+            return ScriptRuntimeError(f"Error in script '{self.source}': {exc}")
+        # Values of foreign types (huge ints, odd numeric classes) can still fail in
+        # Python's own operators; report them like every other script error.
+        return ScriptRuntimeError(f"Error in script '{self.source}': {type(exc).__name__}: {exc}")
 
     def evaluate_condition(self, env: ScriptEnvironment) -> bool:
         """Run the script and read its value as BT.CPP's ``Any::cast<bool>`` does.
