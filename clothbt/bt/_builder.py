@@ -65,9 +65,7 @@ class TreeDefinition:
 
     __slots__ = ("element", "file", "id", "simple")
 
-    def __init__(
-        self, tree_id: str, element: XmlElement, file: str | None, simple: bool = False
-    ):
+    def __init__(self, tree_id: str, element: XmlElement, file: str | None, simple: bool = False):
         self.id = tree_id
         self.element = element
         self.file = file
@@ -99,7 +97,7 @@ class TreeBuilder:
         self.problems = problems
         self.nodes: list[TreeNode] = []
         self._uid = 0
-        self._plain_manifests: dict[str, NodeManifest] | None = None
+        self._plain_manifests: dict[str, tuple] | None = None
 
     def _report(self, message: str, file: str | None, line: int | None) -> None:
         error = TreeLoadError(message, file=file, line=line)
@@ -161,9 +159,7 @@ class TreeBuilder:
                 f"{len(element.children)}; wrap the children in a <Sequence>",
                 definition.file, element.line,
             )  # fmt: skip
-            self._detached(
-                element.children, blackboard, parent, (*stack, tree_id), definition.file
-            )
+            self._detached(element.children, blackboard, parent, (*stack, tree_id), definition.file)
             return None
         return self._build_node(
             element.children[0], blackboard, parent, None, (*stack, tree_id), definition.file
@@ -237,7 +233,7 @@ class TreeBuilder:
         plain = self._plain_manifests
         if plain is None:
             plain = self._plain_manifests = {
-                m.id: m for m in self.manifests.values()
+                m.id: (m, m.builder, *m.children_range) for m in self.manifests.values()
                 if not m.ports and m.type is not _SUBTREE and m.builder is not None
             }  # fmt: skip
         context = self.context
@@ -247,10 +243,10 @@ class TreeBuilder:
         while pending:
             parent_config, add, children = pending[-1]
             for index, element in children:
-                manifest = plain.get(element.tag)
+                known = plain.get(element.tag)
                 grandchildren = element.children
-                if manifest is not None and not element.attrib:
-                    low, high = manifest.children_range
+                if known is not None and not element.attrib:
+                    manifest, builder, low, high = known
                     count = len(grandchildren)
                     if low <= count and (high is None or count <= high):
                         self._uid += 1
@@ -259,7 +255,7 @@ class TreeBuilder:
                                             file, element.line, _NO_INPUTS, _NO_OUTPUTS,
                                             parent_config, index, name, element)  # fmt: skip
                         try:
-                            child = manifest.builder(name, config)
+                            child = builder(name, config)
                         except Exception:  # reported by _build_node, which tries again
                             child = build(element, blackboard, parent_config, index, stack, file)
                             if child is not None:

@@ -14,15 +14,25 @@ from ._errors import TreeLoadError
 MAX_DEPTH = 200
 
 
+_NO_CHILDREN: tuple = ()
+
+
 class XmlElement:
-    __slots__ = ("attrib", "children", "line", "tag", "text")
+    """One element: `tag`, `attrib`, `line`, `children` (a sequence), `text`."""
+
+    __slots__ = ("_text", "attrib", "children", "line", "tag")
 
     def __init__(self, tag: str, attrib: dict[str, str], line: int):
         self.tag = tag
         self.attrib = attrib
         self.line = line
-        self.children: list[XmlElement] = []
-        self.text = ""
+        # Most elements are leaves: they share one empty tuple until a child comes.
+        self.children: list[XmlElement] | tuple = _NO_CHILDREN
+
+    @property
+    def text(self) -> str:
+        """The element's character data (set only where there is some)."""
+        return getattr(self, "_text", "")
 
     def __repr__(self) -> str:
         return f"<XmlElement {self.tag} line {self.line}>"
@@ -57,9 +67,19 @@ def parse_xml(text: str, file: str | None = None) -> XmlElement:
     push = stack.append
     limit = MAX_DEPTH + 1
 
+    new = object.__new__
+
     def start(tag: str, attrib: dict[str, str]) -> None:
-        element = XmlElement(tag, attrib, parser.CurrentLineNumber)
-        stack[-1].children.append(element)
+        element = new(XmlElement)  # XmlElement(tag, attrib, line), without the call
+        element.tag = tag
+        element.attrib = attrib
+        element.line = parser.CurrentLineNumber
+        element.children = _NO_CHILDREN
+        parent = stack[-1]
+        if parent.children:
+            parent.children.append(element)
+        else:
+            parent.children = [element]
         push(element)
         if len(stack) > limit:
             raise _Reject(f"elements are nested deeper than {MAX_DEPTH} levels")
@@ -67,7 +87,8 @@ def parse_xml(text: str, file: str | None = None) -> XmlElement:
     end = _popper(stack)
 
     def characters(data: str) -> None:
-        stack[-1].text += data
+        element = stack[-1]
+        element._text = element.text + data
 
     def doctype(*_args) -> None:
         raise _Reject("DOCTYPE declarations are not allowed in tree files")

@@ -49,9 +49,7 @@ class OrderedControl(ControlNode):
                     child._status = IDLE if lazy else go_on
                     index += 1
                     continue
-                if status is SUCCESS or status is FAILURE or (
-                    status is RUNNING and child._may_run
-                ):
+                if status is SUCCESS or status is FAILURE or (status is RUNNING and child._may_run):
                     child._status = status
                 else:
                     status = child._unusual_status(status)

@@ -48,9 +48,7 @@ class ReactiveControl(ControlNode):
                     child._status = IDLE
                     all_skipped = False
                     continue
-                if status is SUCCESS or status is FAILURE or (
-                    status is RUNNING and child._may_run
-                ):
+                if status is SUCCESS or status is FAILURE or (status is RUNNING and child._may_run):
                     child._status = status
                 else:
                     status = child._unusual_status(status)

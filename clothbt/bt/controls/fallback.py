@@ -18,4 +18,3 @@ class Fallback(OrderedControl):
 
 class AsyncFallback(AsyncOrderedControl, Fallback):
     """Like Fallback, but returns RUNNING (with a wake-up) after each synchronous failure."""
-

@@ -18,4 +18,3 @@ class Sequence(OrderedControl):
 
 class AsyncSequence(AsyncOrderedControl, Sequence):
     """Like Sequence, but returns RUNNING (with a wake-up) after each synchronous success."""
-

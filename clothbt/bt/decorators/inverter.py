@@ -8,7 +8,10 @@ from .._status import FAILURE, RUNNING, SUCCESS, NodeStatus
 
 class Inverter(DecoratorNode):
     def tick(self) -> NodeStatus:
-        self.set_status(RUNNING)
+        if self._observer is None:  # set_status(RUNNING) without the call
+            self._status = RUNNING
+        else:
+            self.set_status(RUNNING)
         status = self.child.execute_tick()
         if status is SUCCESS:
             self.reset_child()

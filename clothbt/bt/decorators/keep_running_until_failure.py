@@ -13,7 +13,10 @@ from .._status import FAILURE, RUNNING, SUCCESS, NodeStatus
 
 class KeepRunningUntilFailure(DecoratorNode):
     def tick(self) -> NodeStatus:
-        self.set_status(RUNNING)
+        if self._observer is None:  # set_status(RUNNING) without the call
+            self._status = RUNNING
+        else:
+            self.set_status(RUNNING)
         status = self.child.execute_tick()
         if status is FAILURE:
             self.reset_child()

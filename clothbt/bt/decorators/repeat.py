@@ -28,7 +28,10 @@ class Repeat(DecoratorNode):
     def tick(self) -> NodeStatus:
         cycles = self.get_input("num_cycles")
         loop = self._count < cycles or cycles == -1
-        self.set_status(RUNNING)
+        if self._observer is None:  # set_status(RUNNING) without the call
+            self._status = RUNNING
+        else:
+            self.set_status(RUNNING)
         while loop:
             previous = self.child._status
             status = self.child.execute_tick()

@@ -27,7 +27,10 @@ class RetryUntilSuccessful(DecoratorNode):
     def tick(self) -> NodeStatus:
         attempts = self.get_input("num_attempts")
         loop = self._tries < attempts or attempts == -1
-        self.set_status(RUNNING)
+        if self._observer is None:  # set_status(RUNNING) without the call
+            self._status = RUNNING
+        else:
+            self.set_status(RUNNING)
         while loop:
             previous = self.child._status
             status = self.child.execute_tick()

@@ -18,7 +18,10 @@ class SubTreeNode(DecoratorNode):
         self.subtree_blackboard = None
 
     def tick(self) -> NodeStatus:
-        self.set_status(RUNNING)
+        if self._observer is None:  # set_status(RUNNING) without the call
+            self._status = RUNNING
+        else:
+            self.set_status(RUNNING)
         status = self.child.execute_tick()
         if status is SUCCESS or status is FAILURE:
             self.reset_child()

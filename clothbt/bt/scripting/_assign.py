@@ -147,7 +147,6 @@ def _update(
     if isinstance(operand_node, Literal) and type(operand_node.value) in FAST_TYPES:
         c = operand_node.value
         if not (symbol == "/" and c == 0):
-
             plus = symbol == "+"
 
             def update_by_constant(env: ScriptEnvironment) -> Any:
