@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
+from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from ._clock import Clock, WallClock
@@ -133,6 +134,9 @@ POST_CONDITIONS = ("_onSuccess", "_onFailure", "_onHalted", "_post")
 CONDITION_ATTRIBUTES = PRE_CONDITIONS + POST_CONDITIONS
 
 
+_NO_ATTRIBUTES: Mapping[str, str] = MappingProxyType({})
+
+
 class NodeConfig:
     """Everything a node instance is configured with (built by the factory).
 
@@ -172,6 +176,12 @@ class NodeConfig:
     @property
     def registration_id(self) -> str:
         return self.manifest.id
+
+    @property
+    def attributes(self) -> Mapping[str, str]:
+        """The XML attributes as written (Groot2's tree XML repeats them)."""
+        element = self.element
+        return _NO_ATTRIBUTES if element is None else element.attrib
 
     @property
     def path(self) -> str:

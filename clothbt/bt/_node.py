@@ -344,31 +344,6 @@ class ConditionNode(TreeNode):
 class StatefulActionNode(ActionNodeBase):
     """An action that may take many ticks: on_start, then on_running until done; on_halted."""
 
-    def __init_subclass__(cls, **kwargs: Any) -> None:
-        if cls.tick is not StatefulActionNode.tick:  # a subclass with its own tick()
-            cls.execute_tick = TreeNode.execute_tick  # type: ignore[method-assign]
-        super().__init_subclass__(**kwargs)
-
-    def execute_tick(self) -> NodeStatus:
-        """The fast path, with tick() inlined: on_start or on_running, once per tick."""
-        status = self._status
-        try:
-            if status is IDLE:
-                status = self.on_start()
-            elif status is RUNNING:
-                status = self.on_running()
-            else:
-                return status
-        except Exception as exc:
-            err = self._tick_error(exc)
-            if err is exc:
-                raise
-            raise err from exc
-        if status is RUNNING or status is SUCCESS or status is FAILURE:
-            self._status = status
-            return status
-        return self._unusual_status(status)
-
     def on_start(self) -> NodeStatus:
         raise NotImplementedError(f"{type(self).__name__}.on_start() is not implemented")
 

@@ -74,3 +74,27 @@ def test_a_tick_entry_hook_sees_every_tick_of_its_node(make_tree, rec):
     assert node._plain and "execute_tick" not in vars(node)
     tree.tick_exactly_once()
     assert calls == ["b"] * 3 and rec.ticks["b"] == 4
+
+
+@pytest.mark.parametrize("name", ["a", "b", "inner"])
+def test_an_instance_tick_wrapper_is_called_by_the_inlined_loops(make_tree, name):
+    # clothbt.groot2's breakpoints give a node its own `tick` (the class's, wrapped).
+    tree = make_tree(
+        '<ReactiveSequence><Act name="a"/><Sequence name="inner"><Busy name="b" ticks="1"/>'
+        "</Sequence></ReactiveSequence>"
+    )
+    node = tree.find(name)
+    calls = []
+    real = type(node).tick.__get__(node)
+
+    def wrapped() -> NodeStatus:
+        calls.append(node.name)
+        return real()
+
+    node.tick = wrapped
+    assert tree.tick_exactly_once() is RUNNING
+    assert tree.tick_exactly_once() is SUCCESS
+    assert calls == [name, name]
+    del node.tick
+    tree.tick_exactly_once()
+    assert calls == [name, name]
