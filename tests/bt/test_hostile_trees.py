@@ -280,3 +280,20 @@ def test_validate_prints_a_message_not_a_traceback(tmp_path, name):
     assert "Traceback" not in result.output and f"{path}" in result.output
     with pytest.raises(BehaviorTreeError):
         BehaviorTreeFactory().create_tree_from_file(path)
+
+
+def test_validate_allows_includes_outside_the_folder_only_when_asked(tmp_path):
+    inner = tmp_path / "trees"
+    inner.mkdir()
+    (tmp_path / "lib.xml").write_text(
+        '<root BTCPP_format="4"><BehaviorTree ID="Lib"><AlwaysSuccess/></BehaviorTree></root>',
+        encoding="utf-8",
+    )
+    main = inner / "main.xml"
+    main.write_text(
+        document('<SubTree ID="Lib"/>', '<include path="../lib.xml"/>'), encoding="utf-8"
+    )
+    denied = CliRunner().invoke(app, ["validate", str(main)])
+    assert denied.exit_code == 1 and "--allow-include-outside" in denied.output
+    allowed = CliRunner().invoke(app, ["validate", "--allow-include-outside", str(main)])
+    assert allowed.exit_code == 0 and f"{main}: OK" in allowed.output
