@@ -5,12 +5,15 @@ from __future__ import annotations
 
 import sys
 
+from ..sweep import sweep_command as _sweep_command
 from . import nodes as _nodes  # noqa: F401  (registers the command)
 from . import plot as _plot  # noqa: F401
 from . import run as _run  # noqa: F401
 from . import schema as _schema  # noqa: F401
 from . import validate as _validate  # noqa: F401
 from ._common import app, fail, make_factory
+
+app.command("sweep")(_sweep_command)
 
 __all__ = ["app", "fail", "main", "make_factory"]
 

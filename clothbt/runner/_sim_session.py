@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 
 from ..bt import NodeStatus, Tree
-from ..nodes import TaskContext
+from ..task import TaskContext
 from ._task_record import TaskRecord
 from ._task_setup import build_task_context
 
@@ -35,7 +35,7 @@ class SimSession:
         max_time_s: float | None = None, video: bool = False,
         stage: Callable[[str], None] | None = None,
     ):  # fmt: skip
-        from ..adapters.sim import GroundTruthFeatureSensor, SimWorld
+        from ..adapters.sim import GroundTruthFeatureSensor, NoisyTableHeight, SimWorld
 
         stage = stage if stage is not None else _no_stage
         self.robot = robot
@@ -62,11 +62,15 @@ class SimSession:
             else:
                 raise ValueError(f"--features must be camera or ground_truth, not {features!r}")
             world = self.world
+            rng = np.random.default_rng(self.seed)  # the task's; the simulated perception's
+            table_height = NoisyTableHeight(
+                float(scene.table.height), scene.simulation.table_height_noise, rng
+            )
             stage("measuring the arm's reach on the table (inverse kinematics)")
             self.task = build_task_context(
                 robot, scene, base=world.base, arm=world.arm, gripper=world.gripper,
                 features=self.sensor, clock=world.clock, control_period=self.period_s,
-                seed=self.seed,
+                seed=self.seed, rng=rng, table_height_sensor=table_height,
             )  # fmt: skip
         except BaseException:
             self.world.close()
