@@ -5,7 +5,7 @@ from __future__ import annotations
 from .._node import SyncActionNode
 from .._ports import InputPort
 from .._status import SUCCESS, NodeStatus
-from ..scripting._script import FAILURES
+from ..scripting import FAILURES
 
 
 class Script(SyncActionNode):

@@ -59,6 +59,6 @@ Semantics and where they differ from BT.CPP (whose values are all `double`):
 from __future__ import annotations
 
 from ._parser import MAX_DEPTH
-from ._script import Script, ScriptEnvironment, parse_script
+from ._script import FAILURES, Script, ScriptEnvironment, parse_script
 
-__all__ = ["MAX_DEPTH", "Script", "ScriptEnvironment", "parse_script"]
+__all__ = ["FAILURES", "MAX_DEPTH", "Script", "ScriptEnvironment", "parse_script"]
