@@ -33,7 +33,7 @@ class Tree:
         self._context = context
         self._subscribers: list[TransitionCallback] = []
         self._monitors: list[TickCallback] = []
-        self._by_path = {node.path: node for node in nodes}
+        self._by_path: dict[str, TreeNode] | None = None  # built by the first find()
         # Every node model registered when the tree was created (the factory's).
         self.manifests: dict[str, NodeManifest] = {}
 
@@ -44,7 +44,14 @@ class Tree:
     # -- ticking -----------------------------------------------------------------------
     def tick_exactly_once(self) -> NodeStatus:
         """Tick the root once, even if a node asked to be woken up again at once."""
-        return self._tick_root(re_tick=False, while_running=False, sleep_time=0.0)
+        context = self._context
+        context.wake_up = False
+        context.next_deadline = None
+        root = self.root
+        status = root.execute_tick()
+        if status is SUCCESS or status is FAILURE:
+            root.reset_status()
+        return status
 
     def tick_once(self) -> NodeStatus:
         """Tick the root; tick again at once while a node emits a wake-up signal."""
@@ -83,17 +90,24 @@ class Tree:
         clock.sleep(sleep_time)
 
     def halt_tree(self) -> None:
-        """Halt every RUNNING node (each exactly once) and reset the tree to IDLE."""
-        if self.root.status is RUNNING:
-            self.root.halt_node()
+        """Halt the tree as BT.CPP's Tree::haltTree() does, then reset it to IDLE.
+
+        The root is halted (which halts every RUNNING node below it, each once), then
+        haltNode() is called on every node, depth first, "just in case": a node's halt()
+        finds nothing left to interrupt, but its _onHalted script runs again, whatever
+        the node's status (the root's twice). StatefulActionNode.on_halted() still runs
+        only for a node that was RUNNING.
+        """
+        self.root.halt_node()
         for node in self.nodes:
-            if node.status is RUNNING:
-                node.halt_node()
+            node.halt_node()
         self.root.reset_status()
 
     # -- lookup ------------------------------------------------------------------------
     def find(self, name_or_path: str) -> TreeNode:
         """The node with this path, or the only node with this name."""
+        if self._by_path is None:
+            self._by_path = {node.path: node for node in self.nodes}
         node = self._by_path.get(name_or_path)
         if node is not None:
             return node

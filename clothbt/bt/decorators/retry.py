@@ -27,7 +27,10 @@ class RetryUntilSuccessful(DecoratorNode):
     def tick(self) -> NodeStatus:
         attempts = self.get_input("num_attempts")
         loop = self._tries < attempts or attempts == -1
-        self.set_status(RUNNING)
+        if self._observer is None:  # set_status(RUNNING) without the call
+            self._status = RUNNING
+        else:
+            self.set_status(RUNNING)
         while loop:
             previous = self.child._status
             status = self.child.execute_tick()
@@ -44,7 +47,8 @@ class RetryUntilSuccessful(DecoratorNode):
                     return RUNNING
             elif status is RUNNING:
                 return RUNNING
-            else:
+            else:  # SKIPPED: reset so it can be skipped again (BT.CPP retry_node.cpp)
+                self.reset_child()
                 return SKIPPED
         self._tries = 0
         return FAILURE

@@ -13,6 +13,7 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from .._blackboard import _MISSING  # an entry's value before its first write
+from .._limits import MAX_SCRIPT_STRING
 from . import _operators as ops
 from ._access import reader, unreadable
 from ._assign import compile_assignment
@@ -94,7 +95,7 @@ def _arithmetic(node: Binary) -> Evaluator:
                 if key in enums:
                     a = enums[key]
                 else:
-                    entry = env.blackboard.get_entry(key)
+                    entry = env.storage.get(key) or env.blackboard.get_entry(key)
                     if entry is None or entry.value is _MISSING:
                         raise unreadable(key, entry)
                     a = entry.value
@@ -146,9 +147,9 @@ def _generic_binary(node: Binary) -> Evaluator:
         def join(env: ScriptEnvironment) -> Any:
             a = left(env)
             b = right(env)
-            if type(a) is str and type(b) is str:
+            if type(a) is str and type(b) is str and len(a) + len(b) <= MAX_SCRIPT_STRING:
                 return a + b
-            return concat(a, b)
+            return concat(a, b)  # converts numbers, refuses strings over the limit
 
         return join
 
