@@ -14,7 +14,11 @@ from clothbt.errors import ClothbtError
 
 # Signals that must pass through `except Exception` (like KeyboardInterrupt). Private
 # classes (`_Name`: helpers that never leave their module) are not checked.
-EXEMPT = {"clothbt.runner._stops.RunStopped", "clothbt.sweep._isolation.RunTimedOut"}
+EXEMPT = {
+    "clothbt.runner._stops.RunStopped",
+    "clothbt.sweep._isolation.RunTimedOut",
+    "clothbt.bt._files.FileProblem",  # internal to the engine: always turned into a TreeLoadError
+}
 
 
 def error_classes() -> dict[str, type[BaseException]]:
