@@ -16,6 +16,7 @@ import typing
 from collections.abc import Callable, Mapping
 from typing import Any
 
+from ._limits import MAX_JSON_NESTING
 from ._status import NodeStatus
 
 Converter = Callable[[str], Any]
@@ -90,9 +91,37 @@ def _sequence_converter(item: Converter, kind: type) -> Converter:
     return convert
 
 
+def json_nesting(text: str) -> int:
+    """How deeply brackets nest in JSON text (outside strings)."""
+    depth = deepest = 0
+    in_string = escaped = False
+    for char in text:
+        if in_string:
+            if escaped:
+                escaped = False
+            elif char == "\\":
+                escaped = True
+            elif char == '"':
+                in_string = False
+        elif char == '"':
+            in_string = True
+        elif char in "[{":
+            depth += 1
+            deepest = max(deepest, depth)
+        elif char in "]}":
+            depth -= 1
+    return deepest
+
+
 def _json_wrapper(type_: Any, inner: Converter | None) -> Converter:
     def convert(text: str) -> Any:
         if text.startswith("json:"):
+            nesting = json_nesting(text)
+            if nesting > MAX_JSON_NESTING:
+                raise ValueError(
+                    f"the json literal nests {nesting} levels deep, more than the limit of "
+                    f"{MAX_JSON_NESTING}"
+                )
             try:
                 value = json.loads(text[5:])
             except json.JSONDecodeError as exc:
@@ -135,6 +164,28 @@ def _base_converter(type_: Any) -> Converter | None:
     if hasattr(type_, "model_validate_json"):
         return type_.model_validate_json
     return None
+
+
+_INT_LITERAL = re.compile(r"-?[0-9]+\Z")
+_FLOAT_LITERAL = re.compile(r"-?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?\Z")
+_INT64 = range(-(2**63), 2**63)
+
+
+def subtree_literal_number(text: str) -> int | float | None:
+    """The number BT.CPP 4.10 keeps for a SubTree's literal port value, or None (text).
+
+    The whole text must be a number, without '+' or spaces: an integer that fits in 64
+    bits is an int; anything else written as a decimal number (a '.', an exponent, or an
+    integer too large for 64 bits) a float (double).
+    """
+    if len(text) > 400 or not _FLOAT_LITERAL.match(text):
+        return None
+    if _INT_LITERAL.match(text) and len(text) <= 20:
+        value = int(text)
+        if value in _INT64:
+            return value
+    number = float(text)
+    return number if number - number == 0.0 else None  # inf stays text
 
 
 def make_converter(type_: Any) -> Converter:
