@@ -56,14 +56,15 @@ class DeformationControl(TaskNode, StatefulActionNode):
                 "the feature held by the gripper, tracked "
                 "through the gripper's motion while it hides it (-1: the nearest)",
             ),
-            InputPort("gain", float, 3.5, "K, 1/s"),
-            InputPort("alpha", float, 0.1, "Broyden update rate in (0, 1]"),
+            InputPort("gain", float, 3.5, "K, 1/s", range="(0, inf)"),
+            InputPort("alpha", float, 0.1, "Broyden update rate", range="(0, 1]"),
             InputPort(
                 "rigidity_length",
                 float,
                 0.0,
                 "m; > 0 starts J from the diminishing-rigidity prior exp(-distance/length) "
                 "(0: from the identity, as the paper)",
+                range="[0, inf)",
             ),
             InputPort(
                 "prior",
@@ -72,7 +73,9 @@ class DeformationControl(TaskNode, StatefulActionNode):
                 "follow weight of each controlled feature: J starts from w_i I per feature "
                 "(empty: see rigidity_length)",
             ),
-            InputPort("tolerance", float, 0.0, "m per feature; 0: the scene's tolerance"),
+            InputPort(
+                "tolerance", float, 0.0, "m per feature; 0: the scene's tolerance", range="[0, inf)"
+            ),
             InputPort(
                 "stop_when_spread",
                 bool,
@@ -80,13 +83,19 @@ class DeformationControl(TaskNode, StatefulActionNode):
                 "end the control as soon as every feature of the scene is within the "
                 "scene's tolerance less `spread_margin`",
             ),
-            InputPort("spread_margin", float, 0.003, "m inside the tolerance (camera noise)"),
+            InputPort(
+                "spread_margin",
+                float,
+                0.003,
+                "m inside the tolerance (camera noise)",
+                range="[0, inf)",
+            ),
             InputPort("reach_limit", bool, False, "keep the tcp in reach and over the table"),
             InputPort("reach_margin", float, 0.03, "m inside the reach the tcp keeps"),
             InputPort("limit_hold", float, 1.5, "s held at the reach limit before SUCCESS"),
-            InputPort("stacked_tolerance", float, 0.0, STACKED_TOLERANCE_HELP),
-            InputPort("timeout", float, 60.0, "s"),
-            InputPort("max_speed", float, 0.05, "m/s, end-effector speed bound"),
+            InputPort("stacked_tolerance", float, 0.0, STACKED_TOLERANCE_HELP, range="[0, inf)"),
+            InputPort("timeout", float, 60.0, "s", range="(0, inf)"),
+            InputPort("max_speed", float, 0.05, "m/s, end-effector speed bound", range="(0, inf)"),
             InputPort("cbf", bool, False, "keep the features on the table (barrier filter)"),
             InputPort("lift", float, 0.01, "m the grasped point is raised while dragging"),
             InputPort("min_step", float, 0.002, "m of gripper motion per Jacobian update"),
