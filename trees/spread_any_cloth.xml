@@ -32,7 +32,7 @@
                 <ForceSuccess>
                   <Sequence>
                     <SubTree ID="GraspFrom" stand="{stand}" grasp="{grasp}" check="-1"
-                             ratio="0" contact="true"/>
+                             ratio="0.0" contact="true"/>
                     <CarryGraspedPoint place_point="{place}" lift="{lift}"/>
                   </Sequence>
                 </ForceSuccess>

@@ -20,8 +20,10 @@ class WalkToFeaturePoint(TaskNode, StatefulActionNode):
     Outputs the chosen feature, its grasp point (measured position on the table plane) and
     the features to regulate from there: the chosen one and those whose targets lie within
     `group_radius` of its target (the paper regulates features 2 and 3 from one grasp).
-    FAILURE when no feature needs fixing or is visible, when no standing pose reaches it,
-    or after `timeout` s.
+    A feature the survey frame does not show (a crease or a fold hides its marker) is not
+    known to be at its target: once no visible one needs fixing, the robot goes for it, at
+    where it was last seen. FAILURE when no feature needs fixing or is visible, when no
+    standing pose reaches it, or after `timeout` s.
     """
 
     @classmethod
@@ -65,7 +67,8 @@ class WalkToFeaturePoint(TaskNode, StatefulActionNode):
         self.set_output("controlled_features", plan.controlled)
         self.set_output("standing_pose", [float(v) for v in plan.standing_pose])
         self._velocity = np.zeros(3)  # world frame, as last commanded
-        task.log.event(self.clock.now(), f"walk: feature {plan.feature_id} -> stand at "
+        hidden = "" if plan.feature_id in task.feature_errors(frame) else " (hidden, last seen)"
+        task.log.event(self.clock.now(), f"walk: feature {plan.feature_id}{hidden} -> stand at "
                        f"{np.round(plan.standing_pose, 3).tolist()}")  # fmt: skip
         return plan
 

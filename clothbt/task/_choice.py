@@ -70,12 +70,24 @@ def plan_walk(
     beside the table reaches together with its target, and the pose; features more than
     twice the tolerance off come first, so that a region already nearly spread does not keep
     the robot from the badly deformed one. Regulated with it: the visible features whose
-    targets lie within `group_radius` of its target. Raises NothingToFix saying why not."""
+    targets lie within `group_radius` of its target. Raises NothingToFix saying why not.
+
+    A feature the frame does not show (taken with the arm out of view: a crease or a fold
+    hides its marker) cannot be confirmed at its target, so it is pending too, at where it
+    was last seen (`task.memory`), after the visible ones: grasping and regulating it there
+    smooths the cloth that hides it. One never seen is left to the visible ones."""
     from ..control import ControlError, standing_pose_for_grasp
 
     errors = task.feature_errors(frame)
+    where = {fid: frame.xy_of(fid) for fid in errors}
     pending = [fid for fid, error in errors.items() if error > tolerance]
-    if not pending:
+    hidden = []
+    for fid in task.feature_ids():
+        seen = task.memory.last_seen(fid)
+        if fid not in errors and seen is not None:
+            hidden.append(fid)
+            where[fid] = np.asarray(seen.xy, float)
+    if not pending and not hidden:
         raise NothingToFix("no visible feature needs fixing")
     x, y, _ = task.base.pose()
     base_xy = np.array([x, y])
@@ -84,13 +96,14 @@ def plan_walk(
         kinematics.configuration((0.0, 0.0, 0.0), task.arm.joint_positions())
     )
 
-    def priority(fid: int) -> tuple[bool, float]:
-        near_done = errors[fid] <= 2.0 * tolerance
-        return near_done, float(np.linalg.norm(frame.xy_of(fid) - base_xy))
+    def priority(fid: int) -> tuple[bool, bool, float]:
+        unseen = fid not in errors
+        near_done = not unseen and errors[fid] <= 2.0 * tolerance
+        return unseen, near_done, float(np.linalg.norm(where[fid] - base_xy))
 
     reasons = []
-    for chosen in sorted(pending, key=priority):
-        grasp = np.array([*frame.xy_of(chosen), task.table_height])
+    for chosen in sorted(pending + hidden, key=priority):
+        grasp = np.array([*where[chosen], task.table_height])
         target = task.targets[chosen]
         # Stand where the arm reaches both ends of the drag: aim at their middle.
         middle = np.array([*(grasp[:2] + target) / 2.0, task.table_height])
@@ -105,11 +118,13 @@ def plan_walk(
         except ControlError as exc:
             reasons.append(f"feature {chosen}: {exc}")
             continue
-        # Regulate the visible features of the region (a marker folded under cannot be).
+        # Regulate the visible features of the region (a marker folded under cannot be) and
+        # the chosen one (tracked through the gripper while hidden).
         visible = {int(f) for f, seen in zip(frame.ids, frame.visible, strict=True) if seen}
         controlled = [
             fid for fid in task.feature_ids()
-            if fid in visible and np.linalg.norm(task.targets[fid] - target) <= group_radius
+            if (fid in visible or fid == chosen)
+            and np.linalg.norm(task.targets[fid] - target) <= group_radius
         ]  # fmt: skip
         return WalkPlan(int(chosen), grasp, np.asarray(goal, float), controlled, mpc)
     raise NothingToFix("no reachable feature; " + "; ".join(reasons))

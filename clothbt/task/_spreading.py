@@ -100,6 +100,10 @@ def choose_grasp(task: TaskContext, frame: FeatureFrame, cloth: ClothObservation
             f"{history.attempts[-history.patience].cost_before:.4f} -> {cost:.4f} m^2)"
         )
     x, y, _ = task.base.pose()
+    if cost <= 0.0:
+        seek = _seek_unseen(task, state, cost, np.array([x, y]))
+        if seek is not None:
+            return seek
     decision = plan_grasp(
         state, memory.stops(task), task.table, current_xy=np.array([x, y]),
         walking_distance=lambda a, b: walking_distance(task.keep_out, a, b),
@@ -112,6 +116,44 @@ def choose_grasp(task: TaskContext, frame: FeatureFrame, cloth: ClothObservation
     history.start(Attempt(plan.grasp_xy.copy(), plan.stop.xy, cost,
                           hidden_before=int((~state.known).sum())))  # fmt: skip
     return GraspAction(plan, *_grasp_check(state, plan))
+
+
+def _seek_unseen(
+    task: TaskContext, state: ClothState, cost: float, base_xy: np.ndarray
+) -> GraspAction | None:
+    """Every feature seen is home, but some are not seen (no fold explains it: a crease or a
+    ruck hides the marker): grasp the nearest such feature where it was last seen, from the
+    stop nearest the base that reaches it, and regulate it (tracked through the gripper) to
+    its target; the grasp and the release smooth the cloth over it. None when no unseen
+    feature was ever seen, none is in reach, or each was tried without progress."""
+    from ..control.spreading import Attempt, GraspPlan, walking_distance
+
+    memory = task.spreading
+    history = memory.history
+    margin = memory.settings(task).reach_margin
+    hidden = int((~state.known).sum())
+    options = []
+    for fid, known, target in zip(state.feature_ids, state.known, state.target_xy, strict=True):
+        seen = task.memory.last_seen(fid)
+        if known or seen is None or history.blocked(seen.xy, cost):
+            continue
+        xy = np.asarray(seen.xy, float)
+        for stop in memory.stops(task):
+            if stop.reaches(xy[None], margin)[0]:
+                walk = walking_distance(task.keep_out, base_xy, stop.xy)
+                options.append((walk, fid, xy, np.asarray(target, float), stop))
+    if not options:
+        return None
+    _, fid, xy, target, stop = min(options, key=lambda option: option[0])
+    plan = GraspPlan(
+        stop=stop, grasp_xy=xy.copy(), drag_xy=target - xy, controlled=(int(fid),),
+        weights=(1.0,), cost=cost, predicted_cost=cost, seconds=0.0, at_feature=int(fid),
+        lagging=(int(fid),),
+    )  # fmt: skip
+    history.start(Attempt(xy.copy(), stop.xy, cost, hidden_before=hidden))
+    task.log.event(task.clock.now(), f"feature {fid} is not seen, though nothing looks folded: "
+                   "grasp it where it was last seen")  # fmt: skip
+    return GraspAction(plan, int(fid), 0.5)
 
 
 def _grasp_check(state: ClothState, plan: GraspPlan) -> tuple[int, float]:

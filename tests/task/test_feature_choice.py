@@ -42,6 +42,22 @@ def test_features_nearly_done_wait_for_the_badly_deformed_ones():
     assert plan.feature_id == 4 and plan.controlled == [4]
 
 
+def test_a_feature_that_went_unseen_is_fixed_where_it_was_last_seen():
+    # Every visible feature is done, but one marker is no longer detected (a crease): the
+    # cloth cannot be confirmed spread, so the walk goes for that feature.
+    ctx = fake_task_context(TARGETS)
+    ctx.features.move(2, (-0.28, -0.21, HEIGHT))  # 2.2 cm off: within tolerance
+    ctx.observe()
+    ctx.features.hide(2)
+    plan = plan_walk(ctx, ctx.observe(), tolerance=0.03, group_radius=0.2)
+    assert plan.feature_id == 2
+    assert plan.grasp_point == pytest.approx([-0.28, -0.21, HEIGHT])
+    assert plan.controlled == [2]
+    # a visible feature off still comes first
+    ctx.features.move(4, (0.3, 0.55, HEIGHT))
+    assert plan_walk(ctx, ctx.observe(), tolerance=0.03, group_radius=0.2).feature_id == 4
+
+
 def test_the_regrasp_takes_the_worst_reachable_feature():
     ctx = fake_task_context(TARGETS)
     ctx.features.move(2, (-0.27, -0.18, HEIGHT))  # 3.6 cm off, in reach

@@ -118,3 +118,23 @@ def test_a_folded_corner_is_laid_back_from_a_stop_that_reaches_it(scene_file):
     # nothing folded: no action
     ctx.features.show(4)
     assert choose_unfold(ctx, ctx.observe(), Cloth(rectangle(0.0, -0.1, *SIZE)).cloth()) is None
+
+
+def test_a_marker_no_longer_seen_on_a_flat_cloth_is_grasped_where_it_was_last_seen(scene_file):
+    # every feature seen is home and the outline shows no fold, but marker 3 went unseen (a
+    # crease): the cloth cannot be confirmed spread, so the robot grasps it there; after
+    # `patience` grasps that changed nothing it gives up with the reason
+    ctx = fake_task_context(scene=scene_file)
+    ctx.cloth = Cloth(rectangle(0.0, -0.1, *SIZE))
+    last_seen = ctx.targets[3] + np.array([0.01, 0.0])
+    ctx.features.move(3, (*last_seen, HEIGHT))
+    ctx.observe()
+    ctx.features.hide(3)
+    action = choose_grasp(ctx, ctx.observe(), ctx.cloth.cloth())
+    assert action.plan.at_feature == 3 and action.plan.controlled == (3,)
+    assert action.plan.grasp_xy == pytest.approx(last_seen)
+    assert action.plan.stop.reaches(last_seen[None], 0.04)[0]
+    assert action.check_feature == 3
+    with pytest.raises(NothingToFix, match="made no progress"):
+        for _ in range(10):
+            choose_grasp(ctx, ctx.observe(), ctx.cloth.cloth())
