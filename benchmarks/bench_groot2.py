@@ -7,14 +7,16 @@ with tick_exactly_once() as bench_bt.py does, per node-tick. Rows: the bare tree
 Groot2Publisher serving (no client connected: the case issue 13 bounds at +5%); with a
 Groot2 client connected (the tree is then observed); with a BtlogFileLogger. A second
 bare tree shows how much two identical measurements differ. The configurations are
-measured in turns, best of --repeat each, so that the machine's other load spreads over
-all of them.
+measured in turns (in a shuffled order each round), best of --repeat each, so that the
+machine's other load spreads over all of them.
 """
 
 from __future__ import annotations
 
 import argparse
 import contextlib
+import gc
+import random
 import sys
 import tempfile
 import time
@@ -35,6 +37,9 @@ PORT = 17667
 def sample_ns(tree, nodes: int) -> float:
     tick = tree.tick_exactly_once
     ticks = max(200, 200_000 // nodes)
+    gc.collect()  # what the previous configuration left behind is not this one's cost
+    for _ in range(ticks // 10):
+        tick()
     start = time.perf_counter_ns()
     for _ in range(ticks):
         tick()
@@ -49,6 +54,7 @@ def bare(tree):
 @contextlib.contextmanager
 def publisher_alone(tree):
     with Groot2Publisher(tree, PORT):
+        time.sleep(0.05)  # the serving thread's start is not the steady cost measured
         yield
 
 
@@ -86,15 +92,14 @@ def main() -> None:
         ("T2 + Groot2Publisher, client connected", publisher_with_client),
         ("T2 + BtlogFileLogger", btlog),
     ]
-    trees = {}
-    for label, _ in rows:
-        tree = factory().create_tree_from_text(xml, clock=ManualClock())
-        for _ in range(200):
-            tree.tick_exactly_once()
-        trees[label] = tree
+    # One tree for every configuration (a tree's memory layout alone moves the numbers by
+    # up to 10 %), and a second one, bare, to show that.
+    tree, other = (factory().create_tree_from_text(xml, clock=ManualClock()) for _ in "12")
+    trees = {label: other if label.startswith("T2 bare, a second") else tree for label, _ in rows}
     best = {label: float("inf") for label, _ in rows}
+    order = random.Random(0)
     for _ in range(args.repeat):
-        for label, attach in rows:
+        for label, attach in order.sample(rows, len(rows)):
             with attach(trees[label]):
                 best[label] = min(best[label], sample_ns(trees[label], nodes))
     base = best["T2 bare"]
