@@ -1,13 +1,16 @@
-"""The `clothbt` command line, one module per command (group): validate, nodes, run,
-plot, schema."""
+"""The `clothbt` command line, one module per command or command group: run, validate,
+nodes, plot, schema, scenes (a group: `clothbt scenes` lists, its subcommands make
+scenes), robots."""
 
 from __future__ import annotations
 
 import sys
 
-from . import nodes as _nodes  # noqa: F401  (registers the command)
+from . import nodes as _nodes  # noqa: F401  (each import registers its command)
 from . import plot as _plot  # noqa: F401
+from . import robots as _robots  # noqa: F401
 from . import run as _run  # noqa: F401
+from . import scenes as _scenes  # noqa: F401
 from . import schema as _schema  # noqa: F401
 from . import validate as _validate  # noqa: F401
 from ._common import app, fail, make_factory

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import traceback
 from enum import Enum
 from pathlib import Path
 
 import typer
 
-from ..runner import RunOutcome, RunRequest, RunSetupError, TextProgress, summary_table
-from ..runner._request import MAX_SEED
+from ..runner import RunOutcome, RunRequest, RunSetupError, summary_table
+from ..runner._request import DEFAULT_TICK_TIMEOUT_S, MAX_SEED
 from ._common import PluginsOption, app, fail
 
 
@@ -31,7 +32,8 @@ class ClockKind(str, Enum):
 RATE_HELP = "Ticks per second (default: the camera rate; 100 Hz with --backend none)."
 DROPOUT_HELP = "Ground-truth features: probability that a marker is missed in a frame."
 TICK_TIMEOUT_HELP = (
-    "s one tick may take before the watchdog stops the run (default 30; sim and none)."
+    f"s one tick may take before the watchdog stops the run (default "
+    f"{DEFAULT_TICK_TIMEOUT_S:g}; sim and none)."
 )
 DEFAULT_ROBOT = Path("robots/a1_gluon.yaml")
 DEFAULT_SCENE = Path("scenes/large_cloth.yaml")
@@ -43,8 +45,12 @@ def run(
     tree_id: str = typer.Option(
         None, "--tree", help="ID of the BehaviorTree to run (default: main_tree_to_execute)."
     ),
-    robot: Path = typer.Option(DEFAULT_ROBOT, "--robot", help="Robot YAML file."),
-    scene: Path = typer.Option(DEFAULT_SCENE, "--scene", help="Scene YAML file."),
+    robot: Path = typer.Option(
+        DEFAULT_ROBOT, "--robot", help="Robot YAML file (clothbt robots lists them)."
+    ),
+    scene: Path = typer.Option(
+        DEFAULT_SCENE, "--scene", help="Scene YAML file (clothbt scenes lists them)."
+    ),
     backend: Backend = typer.Option(Backend.sim, "--backend", help="What the nodes drive."),
     features: FeatureSource = typer.Option(
         FeatureSource.camera, "--features", help="Where feature positions come from (sim)."
@@ -62,17 +68,29 @@ def run(
         0.0, "--noise", min=0.0, help="Ground-truth features: position noise std (m)."
     ),
     gui: bool = typer.Option(False, "--gui", help="Show the PyBullet window."),
-    video: bool = typer.Option(False, "--video", help="Record overhead.mp4 (sim)."),
+    video: bool = typer.Option(
+        False, "--video", help="Record overhead.mp4 (sim; H.264, with the overlay)."
+    ),
     out: Path = typer.Option(None, "--out", help="Run folder (default runs/<time>-<tree>/)."),
     clock: ClockKind = typer.Option(
         ClockKind.wall, "--clock", help="--backend none: wall (real time) or sim (no waiting)."
     ),
     tick_timeout: float = typer.Option(None, "--tick-timeout", help=TICK_TIMEOUT_HELP),
     plugins: list[Path] = PluginsOption,
-) -> None:
+    quiet: bool = typer.Option(
+        False, "--quiet", "-q", help="No progress display and no summary table."
+    ),
+    verbose: bool = typer.Option(
+        False, "--verbose", "-v", help="Every step's duration, a progress line a second, "
+        "the run's events, and tracebacks of internal errors.",
+    ),
+) -> None:  # fmt: skip
     """Run a tree: in simulation (default), on hardware, or with no robot at all."""
     from ..runner import run as run_tree
+    from ._display import RichProgress
 
+    if quiet and verbose:
+        raise fail("--quiet and --verbose exclude each other")
     request = RunRequest(
         tree_file=tree, tree_id=tree_id, backend=backend.value, robot_file=robot,
         scene_file=scene, features=features.value, seed=seed, max_time_s=max_time,
@@ -80,21 +98,35 @@ def run(
         video=video, out_dir=out, clock=clock.value, plugin_dirs=tuple(plugins or ()),
         tick_timeout_s=tick_timeout,
     )  # fmt: skip
-    progress = TextProgress()
+    progress = None if quiet else RichProgress(verbose=verbose)
     try:
         outcome = run_tree(request, progress=progress)
     except RunSetupError as exc:
-        progress.close()
+        if progress is not None:
+            progress.close()
         if exc.folder is not None:
             typer.echo(f"run folder: {exc.folder}", err=True)
         raise fail(exc.message) from None
-    report(outcome)
+    except Exception as exc:  # a bug: one line, the traceback with --verbose
+        if progress is not None:
+            progress.close()
+        if verbose:
+            typer.echo(traceback.format_exc(), err=True)
+        hint = "" if verbose else " (--verbose shows the traceback)"
+        raise fail(f"internal error: {type(exc).__name__}: {exc}{hint}", code=1) from None
+    report(outcome, quiet=quiet, verbose=verbose)
 
 
-def report(outcome: RunOutcome) -> None:
+def report(outcome: RunOutcome, *, quiet: bool = False, verbose: bool = False) -> None:
     typer.echo(f"{outcome.status} after {outcome.ticks} ticks ({outcome.wall_time_s:.3f} s)")
-    if "sim_time_s" in outcome.summary or "run_time_s" in outcome.summary:
+    if not quiet:
         typer.echo(summary_table(outcome.summary))
+    if verbose:
+        for name in ("per_feature_error_m", "watchdog_trips", "plots"):
+            if outcome.summary.get(name):
+                typer.echo(f"  {name}: {outcome.summary[name]}")
+        for when, message in outcome.summary.get("events", []):
+            typer.echo(f"  event {when:8.2f} s  {message}")
     if outcome.error:
         typer.echo(f"error: {outcome.error}", err=True)
     typer.echo(f"run folder: {outcome.folder}")

@@ -8,15 +8,21 @@ import typer
 
 from ..bt import BehaviorTreeError, ManualClock
 from ..runner._inputs import located
-from ._common import PluginsOption, app, make_factory
+from ._common import PluginsOption, app, fail, make_factory
 
 
 @app.command()
 def validate(
-    trees: list[Path] = typer.Argument(..., help="Tree XML files to check."),
+    trees: list[Path] = typer.Argument(
+        ..., help="Tree XML files to check (BehaviorTree.CPP 4 format), e.g. trees/*.xml."
+    ),
     plugins: list[Path] = PluginsOption,
 ) -> None:
     """Check tree files against the registered nodes; print file:line for each problem."""
+    for path in trees:
+        if path.is_dir():
+            raise fail(f"{path}: a folder; validate checks tree XML files, e.g. clothbt "
+                       f"validate {path}/*.xml")  # fmt: skip
     factory = make_factory(plugins)
     failed = 0
     for path in trees:

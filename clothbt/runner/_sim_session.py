@@ -102,7 +102,9 @@ class SimSession:
         self._folder = folder
         self._record = TaskRecord(self.task, folder.file("time_series.csv"), ground_truth=True)
         if video:
-            self._video = _VideoRecorder(folder.file("overhead.mp4"), self)
+            from ._video import OverheadVideo
+
+            self._video = OverheadVideo(folder.file("overhead.mp4"), self)
 
     def on_tick(self, tree: Tree, ticks: int) -> tuple[str, str] | None:
         """Record one row; stop the run when the time limit has passed."""
@@ -110,10 +112,12 @@ class SimSession:
         truth = self.last_truth = world.ground_truth()
         if self._time_to_tolerance is None and truth.feature_errors.max() <= self.scene.tolerance:
             self._time_to_tolerance = truth.time
+        node = running_leaf(tree)
+        measured: dict[int, np.ndarray] = {}
         if self._record is not None:
-            self._record.record(world.clock.now(), running_leaf(tree), truth.stacked_error)
+            _, measured, _ = self._record.record(world.clock.now(), node, truth.stacked_error)
         if self._video is not None:
-            self._video.capture()
+            self._video.capture(node, measured, truth)
         if world.clock.now() >= self.max_time_s:
             return "TIMEOUT", (
                 f"max_time reached: {self.max_time_s:g} s of simulated time "
@@ -180,37 +184,3 @@ def cloth_outline(world, vertices: np.ndarray) -> list[list[float]]:
     grid = vertices[:, :2].reshape(ny, nx, 2)
     ring = [*grid[0, :], *grid[1:, -1], *grid[-1, -2::-1], *grid[-2:0:-1, 0]]
     return [[round(float(x), 4), round(float(y), 4)] for x, y in ring]
-
-
-class _VideoRecorder:
-    """mp4 of the overhead camera at `fps` (full frames, rendered for the video: the camera
-    sensor renders only windows around the markers)."""
-
-    def __init__(self, path: Path, session: SimSession, fps: float = 10.0):
-        import cv2
-
-        from ..adapters.sim.camera import build_scene_renderer
-
-        self._cv2 = cv2
-        self.path = path
-        self.session = session
-        self._fps = fps
-        self._next = 0.0  # s, clock time of the next frame
-        self._renderer = build_scene_renderer(session.world, session.scene)
-        self._writer = None
-
-    def capture(self) -> None:
-        now = self.session.clock.now()
-        if now < self._next:
-            return
-        self._next = now + 1.0 / self._fps
-        image = self._renderer.render()
-        if self._writer is None:
-            height, width = image.shape[:2]
-            fourcc = self._cv2.VideoWriter_fourcc(*"mp4v")
-            self._writer = self._cv2.VideoWriter(str(self.path), fourcc, self._fps, (width, height))
-        self._writer.write(image)
-
-    def close(self) -> None:
-        if self._writer is not None:
-            self._writer.release()

@@ -31,7 +31,13 @@ def test_sim_run_folder_with_video_and_a_time_limit(tmp_path):
     while video.read()[0]:
         frames += 1
     assert frames >= 25  # 10 frames per second of simulated time
+    import imageio_ffmpeg
+
+    meta = next(imageio_ffmpeg.read_frames(str(out / "overhead.mp4")))
+    assert meta["codec"] == "h264" and meta["pix_fmt"].startswith("yuv420p")  # browsers play it
     assert "sim time" in result.output and "run folder" in result.output
+    assert "building the simulated world" in result.output  # start-up says what it does
+    assert "TIMEOUT" in result.output and "the time limit" in result.output
 
 
 def test_bad_scene_file_is_exit_2_with_file_and_field(tmp_path):

@@ -1,0 +1,57 @@
+"""`clothbt scenes`: the scene files clothbt ships; subcommands make new scenes.
+
+The group is `scenes_app`. `clothbt scenes` alone lists the shipped scenes. Commands that
+make scenes register on the group in their own module, imported in `clothbt/cli/__init__`:
+`clothbt scenes random --seed N [--difficulty] --out FILE` (clothbt.scenegen) lives in
+`clothbt/cli/scenes_random.py`.
+"""
+
+from __future__ import annotations
+
+import typer
+
+from ._common import FlagsAsFlags, app
+from ._shipped import shipped_files, shown
+
+scenes_app = typer.Typer(
+    cls=FlagsAsFlags,
+    invoke_without_command=True,
+    help="The scenes clothbt ships (alone: list them); subcommands make new ones.",
+)
+app.add_typer(scenes_app, name="scenes")
+
+
+@scenes_app.callback()
+def scenes(ctx: typer.Context) -> None:
+    """List the scene files that ship with clothbt (pass one to `clothbt run --scene`)."""
+    if ctx.invoked_subcommand is not None:
+        return
+    from ..config import ConfigError, load_scene
+
+    files = shipped_files("scenes")
+    if not files:
+        typer.echo("no scenes found (they ship in the repository's scenes/ folder)")
+        return
+    rows = []
+    for path in files:
+        try:
+            scene = load_scene(path)
+        except ConfigError as exc:
+            rows.append((shown(path), "-", "-", f"does not load: {exc}"))
+            continue
+        cloth, table = scene.cloth, scene.table
+        rows.append((
+            shown(path),
+            f"{cloth.size[0]:g} x {cloth.size[1]:g} m ({'x'.join(map(str, cloth.resolution))})",
+            f"{table.size[0]:g} x {table.size[1]:g} m",
+            f"{len(scene.features)} features, {len(cloth.initial)} deformation(s), "
+            f"max {scene.max_time:g} s: {scene.description}",
+        ))  # fmt: skip
+    _table(("SCENE", "CLOTH", "TABLE", "WHAT"), rows)
+
+
+def _table(header: tuple[str, ...], rows: list[tuple[str, ...]]) -> None:
+    widths = [max(len(row[i]) for row in [header, *rows]) for i in range(len(header) - 1)]
+    for row in [header, *rows]:
+        cells = [cell.ljust(width) for cell, width in zip(row, widths, strict=False)]
+        typer.echo("  ".join([*cells, row[-1]]))
