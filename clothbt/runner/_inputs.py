@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from ..bt import BehaviorTreeError, BehaviorTreeFactory, ManualClock
-from ._errors import RunSetupError
+from ._errors import RunSetupError, capped
 
 PROJECT_ROOT = Path(__file__).resolve().parents[2]
 
@@ -22,10 +22,13 @@ PROJECT_ROOT = Path(__file__).resolve().parents[2]
 def shipped(path: Path) -> Path:
     """A relative path that is not in the working directory is looked up among the files
     clothbt ships (robots/, scenes/, trees/)."""
-    if path.is_absolute() or path.exists():
+    try:
+        if path.is_absolute() or path.exists():
+            return path
+        candidate = PROJECT_ROOT / path
+        return candidate if candidate.exists() else path
+    except OSError:  # a name too long for the file system: the loader reports it
         return path
-    candidate = PROJECT_ROOT / path
-    return candidate if candidate.exists() else path
 
 
 def located(exc: BaseException, path: Path) -> str:
@@ -65,8 +68,13 @@ def task_factory(
 def load_tree(factory: BehaviorTreeFactory, path: Path, tree_id: str | None) -> str:
     """Register the tree file and build the chosen tree once (no robot: every node and port
     is checked before any world is built). Returns the ID of the tree that will run."""
-    if not path.is_file():
-        what = "a folder, not a tree file" if path.is_dir() else "file not found"
+    try:
+        found, folder = path.is_file(), path.is_dir()
+    except OSError as exc:
+        raise RunSetupError(f"{capped(str(path), 200)}: cannot read the tree file: "
+                            f"{exc.strerror or exc}") from None  # fmt: skip
+    if not found:
+        what = "a folder, not a tree file" if folder else "file not found"
         raise RunSetupError(f"{path}: {what}")
     try:
         factory.register_behavior_tree_from_file(path)

@@ -90,3 +90,14 @@ def test_a_hardware_section_that_is_missing_is_exit_2_with_the_folder(tmp_path):
     assert result.exit_code == 2
     assert "docs/hardware-adapters.md" in result.output
     assert f"run folder: {tmp_path / 'r'}" in result.output
+
+
+@pytest.mark.parametrize("which", ["tree", "scene", "plugins"])
+def test_input_file_names_too_long(tmp_path, which):
+    long = str(tmp_path / ("y" * 300))
+    args = {"tree": [long + ".xml", "--backend", "none"],
+            "scene": [HELLO, "--scene", long + ".yaml"],
+            "plugins": [HELLO, "--backend", "none", "--plugins", long]}[which]  # fmt: skip
+    result = invoke(*args, "--out", str(tmp_path / "r"))
+    assert result.exit_code == 2
+    assert "File name too long" in result.output
