@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 import operator
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -49,6 +50,7 @@ def test_any_text_parses_or_raises_a_syntax_error(source):
     st.lists(st.sampled_from(TOKENS), max_size=30),
     st.lists(st.sampled_from(("", " ")), min_size=30, max_size=30),
 )
+@pytest.mark.slow
 def test_token_soup_parses_or_raises_a_syntax_error(tokens, gaps):
     _parses_or_syntax_error("".join(t + g for t, g in zip(tokens, gaps, strict=False)))
 
@@ -103,6 +105,7 @@ _value = st.one_of(
     ),
     st.booleans(),
 )
+@pytest.mark.slow
 def test_well_formed_scripts_only_raise_script_errors(statements, values, use_child):
     source = "; ".join(statements)
     code = parse_script(source)  # depth stays far below the nesting bound

@@ -41,6 +41,7 @@ def _drive(mpc, start, max_steps=4000):
     return pose, np.array(executed), np.concatenate(predicted), results
 
 
+@pytest.mark.slow
 def test_reaches_a_goal_behind_the_table_without_entering_the_keep_out_region():
     mpc = BaseMpc(KEEP_OUT, workspace=WORKSPACE)
     start = np.array([-1.6, 0.4, 0.0])
@@ -117,6 +118,7 @@ def test_velocity_in_base_frame():
     assert forward > 0.0 and abs(left) < 1e-3  # facing +y, goal straight ahead
 
 
+@pytest.mark.slow
 def test_differential_drive_base_goes_around_and_arrives_facing_the_goal():
     """Husky-like: no lateral velocity; the plant executes only forward speed and yaw rate."""
     keep_out = BaseKeepOut(TABLE, safe_distance=0.25, footprint_radius=0.62)
@@ -179,6 +181,7 @@ def test_same_inputs_give_the_same_plan():
     np.testing.assert_array_equal(runs[0], runs[1])
 
 
+@pytest.mark.slow
 def test_start_inside_the_keep_out_region_leaves_it_first():
     # Standing 5 cm too close to the table's -y side (e.g. a stricter footprint model than
     # the scene's): the plan backs out, then goes around to a goal on the other side.

@@ -14,6 +14,8 @@ from clothbt.config import load_robot, load_scene
 from clothbt.control import TableTop
 from clothbt.control.mpc import BaseKeepOut, BaseMpc, footprint_radius, mpc_settings_for_base
 
+pytestmark = pytest.mark.slow  # long MPC walks around the table
+
 ROOT = Path(__file__).resolve().parents[2]
 CONTROL_PERIOD = 1.0 / 30.0  # s, the nodes' tick
 MAX_WALK_TIME = 60.0  # s of simulated time per walk

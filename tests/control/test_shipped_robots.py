@@ -121,6 +121,7 @@ def test_ik_lowers_the_tcp_onto_the_table_and_no_further(robot_file):
     assert kin.tcp_approach_axis_in_world(q)[2] < -0.995  # still pointing down
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("robot_file", ROBOT_FILES, ids=lambda f: f.stem)
 def test_base_mpc_with_the_robot_limits_walks_around_the_table(robot_file):
     base = load_robot(robot_file).base

@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 
 import cv2
+import pytest
 from typer.testing import CliRunner
 
 from clothbt.cli import app
@@ -14,6 +15,7 @@ ROOT = Path(__file__).resolve().parents[2]
 SCENE = Path(__file__).parent / "scenes" / "small_condition.yaml"
 
 
+@pytest.mark.slow
 def test_sim_run_folder_with_video_and_a_time_limit(tmp_path):
     out = tmp_path / "run"
     result = CliRunner().invoke(app, [

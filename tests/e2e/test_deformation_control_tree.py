@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import pytest
 
+pytestmark = pytest.mark.slow  # simulations of whole runs
+
 
 def test_features_are_regulated_from_one_grasp(run, tmp_path):
     summary = run("deformation_control.xml", "small_condition.yaml")

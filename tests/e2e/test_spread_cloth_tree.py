@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import pytest
+
+pytestmark = pytest.mark.slow  # simulations of whole runs
+
 
 def test_large_cloth_is_spread_from_two_standing_positions(run):
     summary = run("spread_cloth.xml", "small_large_cloth.yaml")

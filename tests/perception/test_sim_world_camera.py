@@ -16,6 +16,8 @@ from clothbt.adapters.sim.camera import (
 from clothbt.adapters.sim.camera_truth import interpolate, surface_points
 from clothbt.config import load_robot, load_scene
 
+pytestmark = pytest.mark.slow  # a deformed world, rendered and detected
+
 ROOT = Path(__file__).resolve().parents[2]
 
 

@@ -58,6 +58,7 @@ def test_a_node_that_never_returns_is_stopped_and_named(tmp_path, node):
     assert statuses[-1]["status"] == "IDLE"  # the tree was halted
 
 
+@pytest.mark.slow
 def test_a_node_that_swallows_the_stop_ends_the_process_with_a_summary(tmp_path):
     plugins = plugin(tmp_path, NODES)
     tree = tree_with(tmp_path, '<Stubborn name="stuck"/>')

@@ -11,6 +11,7 @@ from _sim_helpers import move_tool_to, ready_robot, with_robot_start
 from clothbt.config import ClothPhysics, Perturbation
 
 
+@pytest.mark.slow
 def test_flat_cloth_left_alone_stays_on_the_table(make_world, a1_robot, small_scene):
     world = make_world(a1_robot, small_scene)
     before = world.cloth_vertices()
@@ -41,6 +42,7 @@ def _corner_indices(world) -> tuple[int, int]:
     return grid.index(0, 0), grid.index(grid.nx - 1, grid.ny - 1)
 
 
+@pytest.mark.slow
 def test_grasp_and_drag_moves_the_grasped_corner_more_than_the_far_one(world_at_corner):
     world = world_at_corner
     near, far = _corner_indices(world)
@@ -63,6 +65,7 @@ def test_grasp_and_drag_moves_the_grasped_corner_more_than_the_far_one(world_at_
     assert far_moved < 0.5 * np.linalg.norm(corner_moved[:2])
 
 
+@pytest.mark.slow
 def test_releasing_leaves_the_cloth_where_it_was(world_at_corner):
     """After opening, nothing follows the tool and the cloth comes to rest near where it
     was let go. A mass-spring cloth resists compression (real cloth buckles), so a
@@ -94,6 +97,7 @@ def test_releasing_leaves_the_cloth_where_it_was(world_at_corner):
     assert np.max(speed) < 0.01  # at rest
 
 
+@pytest.mark.slow
 def test_gripper_closed_3cm_above_the_cloth_grasps_nothing(world_at_corner):
     world = world_at_corner
     near, _ = _corner_indices(world)
@@ -117,6 +121,7 @@ def _run(make_world, robot, scene, steps: int) -> np.ndarray:
     return world.cloth_vertices()
 
 
+@pytest.mark.slow
 def test_same_scene_and_seed_give_identical_vertices(make_world, a1_robot, small_scene):
     perturbed = small_scene.model_copy(
         update={

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from clothbt.config import Perturbation
 
@@ -34,6 +35,7 @@ def _edge_angle(make_world, robot, scene, turn: float) -> float:
     return math.atan2(after[1], after[0]) - math.atan2(before[1], before[0])
 
 
+@pytest.mark.slow
 def test_turn_rotates_the_held_edge(make_world, a1_robot, small_scene):
     assert abs(_edge_angle(make_world, a1_robot, small_scene, 0.0)) < 0.1
     turned = _edge_angle(make_world, a1_robot, small_scene, -0.6)
@@ -41,6 +43,7 @@ def test_turn_rotates_the_held_edge(make_world, a1_robot, small_scene):
     assert -0.7 < turned < -0.35
 
 
+@pytest.mark.slow
 def test_a_pin_holds_the_far_end_still_while_the_helper_drags(make_world, a1_robot, small_scene):
     # pulling the left edge outwards drags the whole cloth along, unless the right end is held
     drag = {"grasp": (0.0, 0.5), "radius": 0.1, "move": (-0.12, 0.0), "duration": 1.0}

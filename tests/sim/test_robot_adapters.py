@@ -10,6 +10,7 @@ import pytest
 from clothbt.adapters.sim import GroundTruthFeatureSensor, SimulationError
 
 
+@pytest.mark.slow
 def test_legged_base_lies_until_it_stands_up(make_world, a1_robot, small_scene):
     world = make_world(a1_robot, small_scene, apply_initial=False)
     assert not world.base.is_standing()
@@ -24,6 +25,7 @@ def test_legged_base_lies_until_it_stands_up(make_world, a1_robot, small_scene):
     assert world.base.height() == pytest.approx(a1_robot.base.standing_height)
 
 
+@pytest.mark.slow
 def test_base_tracks_velocity_within_its_limits(make_world, a1_robot, small_scene):
     world = make_world(a1_robot, small_scene, apply_initial=False)
     world.base.stand_up()
@@ -110,6 +112,7 @@ def test_ground_truth_sensor_noise_dropout_and_rate_are_seeded(make_world, a1_ro
     assert sensor.features().timestamp == pytest.approx(8 * world.dt)
 
 
+@pytest.mark.slow
 def test_robot_table_contacts_are_reported(make_world, a1_robot, small_scene):
     world = make_world(a1_robot, small_scene, apply_initial=False)
     world.base.stand_up()
@@ -125,6 +128,7 @@ def test_robot_table_contacts_are_reported(make_world, a1_robot, small_scene):
     assert any(name.startswith("base:") for name in touching), touching
 
 
+@pytest.mark.slow
 def test_a_robot_left_alone_stays_exactly_where_it_was_posed(make_world, a1_robot, small_scene):
     """Robot bodies are posed, not integrated: with nothing commanded they must not drift
     (the world skips rewriting parts whose inputs did not change)."""

@@ -51,6 +51,7 @@ def test_world_builds_from_every_scene(make_world, robot_path: Path, scene_path:
     assert world.time == 0.0
 
 
+@pytest.mark.slow
 def test_condition2_starts_with_the_papers_stacked_error(make_world, a1_robot):
     """The hidden helper displaces features 2 and 3; the paper's initial error is 0.524 m."""
     scene = load_scene(ROOT / "scenes" / "condition2.yaml")
@@ -64,6 +65,7 @@ def test_condition2_starts_with_the_papers_stacked_error(make_world, a1_robot):
     assert world.time == 0.0  # preparation is not task time
 
 
+@pytest.mark.slow
 def test_large_cloth_needs_two_standing_positions(make_world, a1_robot):
     """Both ends start deformed, and the end features lie farther apart than the arm can
     span from any one standing position."""

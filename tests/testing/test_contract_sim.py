@@ -5,11 +5,14 @@ from __future__ import annotations
 from pathlib import Path
 from types import SimpleNamespace
 
+import pytest
+
 from clothbt.testing import robot_contracts
 
 ROOT = Path(__file__).parents[2]
 
 
+@pytest.mark.slow
 def test_sim_adapters_pass_their_contracts():
     from clothbt.adapters.sim import GroundTruthFeatureSensor, SimWorld
     from clothbt.config import load_robot, load_scene

@@ -79,6 +79,7 @@ def run_doc(doc: str, folder: Path, monkeypatch) -> None:
 @pytest.mark.parametrize(
     "doc", ["writing-trees.md", "writing-nodes-and-plugins.md", "hardware-adapters.md"]
 )
+@pytest.mark.slow
 def test_doc_samples_run(doc, tmp_path, monkeypatch):
     if doc == "hardware-adapters.md" and not _exports_hardware_api():
         pytest.skip("clothbt/adapters/hardware/__init__.py does not export the hardware API yet")

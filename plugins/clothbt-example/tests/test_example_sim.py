@@ -14,7 +14,10 @@ from clothbt_example import tree_path
 
 REPO = Path(__file__).resolve().parents[3]
 SCENE = REPO / "scenes" / "condition1.yaml"
-pytestmark = pytest.mark.skipif(not SCENE.is_file(), reason="run from a clothbt checkout")
+pytestmark = [
+    pytest.mark.slow,  # a simulated run
+    pytest.mark.skipif(not SCENE.is_file(), reason="run from a clothbt checkout"),
+]
 
 
 def run_in_simulation(tree: str, out: Path, max_time_s: float) -> dict:
