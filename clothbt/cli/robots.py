@@ -5,8 +5,7 @@ from __future__ import annotations
 import typer
 
 from ._common import app
-from ._shipped import shipped_files, shown
-from .scenes import _table
+from ._shipped import print_table, shipped_files, shown
 
 
 @app.command()
@@ -30,4 +29,4 @@ def robots() -> None:
             shown(path), f"{robot.base.type} base, {len(robot.arm.joints)}-joint arm",
             hardware, robot.description,
         ))  # fmt: skip
-    _table(("ROBOT", "BODY", "HARDWARE", "WHAT"), rows)
+    print_table(("ROBOT", "BODY", "HARDWARE", "WHAT"), rows)

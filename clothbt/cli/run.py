@@ -8,8 +8,14 @@ from pathlib import Path
 
 import typer
 
-from ..runner import RunOutcome, RunRequest, RunSetupError, summary_table
-from ..runner._request import DEFAULT_TICK_TIMEOUT_S, MAX_SEED
+from ..runner import (
+    DEFAULT_TICK_TIMEOUT_S,
+    MAX_SEED,
+    RunOutcome,
+    RunRequest,
+    RunSetupError,
+    summary_table,
+)
 from ._common import PluginsOption, app, fail
 
 

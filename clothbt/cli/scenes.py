@@ -11,7 +11,7 @@ from __future__ import annotations
 import typer
 
 from ._common import FlagsAsFlags, app
-from ._shipped import shipped_files, shown
+from ._shipped import print_table, shipped_files, shown
 
 scenes_app = typer.Typer(
     cls=FlagsAsFlags,
@@ -47,11 +47,4 @@ def scenes(ctx: typer.Context) -> None:
             f"{len(scene.features)} features, {len(cloth.initial)} deformation(s), "
             f"max {scene.max_time:g} s: {scene.description}",
         ))  # fmt: skip
-    _table(("SCENE", "CLOTH", "TABLE", "WHAT"), rows)
-
-
-def _table(header: tuple[str, ...], rows: list[tuple[str, ...]]) -> None:
-    widths = [max(len(row[i]) for row in [header, *rows]) for i in range(len(header) - 1)]
-    for row in [header, *rows]:
-        cells = [cell.ljust(width) for cell, width in zip(row, widths, strict=False)]
-        typer.echo("  ".join([*cells, row[-1]]))
+    print_table(("SCENE", "CLOTH", "TABLE", "WHAT"), rows)
