@@ -6,8 +6,6 @@ from pathlib import Path
 
 import typer
 
-from ..bt import BehaviorTreeError, ManualClock
-from ..runner import located
 from ._common import PluginsOption, app, fail, make_factory
 
 
@@ -17,26 +15,31 @@ def validate(
         ..., help="Tree XML files to check (BehaviorTree.CPP 4 format), e.g. trees/*.xml."
     ),
     plugins: list[Path] = PluginsOption,
+    tree_id: str = typer.Option(
+        None, "--tree", help="Check as `run --tree ID` would (default: main_tree_to_execute)."
+    ),
+    allow_include_outside: bool = typer.Option(
+        False, "--allow-include-outside", help="Let <include> name files outside the tree's folder."
+    ),
 ) -> None:
-    """Check tree files against the registered nodes; print file:line for each problem."""
+    """Check tree files as `clothbt run` would before its first tick: every problem, each
+    as file:line: what is wrong; the fix."""
+    from ..bt import LoadLimits
+
     for path in trees:
         if path.is_dir():
             raise fail(f"{path}: a folder; validate checks tree XML files, e.g. clothbt "
                        f"validate {path}/*.xml")  # fmt: skip
     factory = make_factory(plugins)
+    if allow_include_outside:
+        factory.limits = LoadLimits(includes_outside_folder=True)
     failed = 0
     for path in trees:
-        try:
-            if not path.is_file():
-                raise BehaviorTreeError(f"{path}: file not found")
-            factory.clear_registered_behavior_trees()
-            tree_ids = factory.register_behavior_tree_from_file(path)
-            own = [t for t in tree_ids]
-            for tree_id in own:
-                factory.create_tree(tree_id, clock=ManualClock())
-        except BehaviorTreeError as exc:
+        problems = factory.check_file(path, tree_id)
+        for problem in problems:
+            typer.echo(problem.describe(), err=True)
+        if problems:
             failed += 1
-            typer.echo(located(exc, path), err=True)
         else:
-            typer.echo(f"{path}: OK ({len(own)} tree{'s' if len(own) != 1 else ''})")
+            typer.echo(f"{path}: OK")
     raise typer.Exit(1 if failed else 0)
