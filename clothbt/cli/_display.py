@@ -11,8 +11,10 @@ import math
 import time
 
 from rich.console import Console
+from rich.live import Live
 from rich.markup import escape
 from rich.progress_bar import ProgressBar
+from rich.status import Status
 from rich.table import Table
 from rich.text import Text
 
@@ -41,8 +43,8 @@ class RichProgress:
         self._log_every = 1.0 if verbose else log_every_s
         self._stage: str | None = None
         self._stage_started = 0.0
-        self._status = None
-        self._live = None
+        self._status: Status | None = None
+        self._live: Live | None = None
         self._last_draw = 0.0
         self._last_log = -math.inf
 
@@ -81,8 +83,6 @@ class RichProgress:
                 return
             self._last_draw = now
             if self._live is None:
-                from rich.live import Live
-
                 self._live = Live(console=self.console, refresh_per_second=8, transient=False)
                 self._live.start()
             self._live.update(self._line(state))

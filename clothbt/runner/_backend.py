@@ -14,10 +14,21 @@ class Backend(Protocol):
     """One run's world: its clock, what the nodes get as `services`, its records."""
 
     name: str
-    clock: Clock
-    services: Any  # the TaskContext (None without a robot)
-    period_s: float  # s of the clock between two ticks
-    max_time_s: float | None  # s of run time before the run stops with TIMEOUT
+
+    @property
+    def clock(self) -> Clock: ...
+
+    @property
+    def services(self) -> Any:
+        """What the nodes get as `node.services`: the TaskContext (None without a robot)."""
+
+    @property
+    def period_s(self) -> float:
+        """s of the clock between two ticks."""
+
+    @property
+    def max_time_s(self) -> float | None:
+        """s of run time before the run stops with TIMEOUT (None: no limit)."""
 
     def start_recording(self, folder: RunFolder) -> None: ...
 

@@ -5,11 +5,14 @@ from __future__ import annotations
 import json
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from ..bt import NodeStatus, Tree
+
+if TYPE_CHECKING:
+    from ._video import OverheadVideo
 from ..task import TaskContext
 from ._task_record import TaskRecord
 from ._task_setup import build_task_context
@@ -79,7 +82,7 @@ class SimSession:
         self._time_to_tolerance: float | None = None
         self._record: TaskRecord | None = None
         self.last_truth = self._initial
-        self._video = None
+        self._video: OverheadVideo | None = None
 
     def _camera_sensor(self):
         from ..adapters.sim.camera import build_scene_camera_sensor

@@ -91,8 +91,9 @@ def tick_loop(
     clock = tree.clock
     ticks = 0
     status = "IDLE"
-    error = None
-    signal_name = stuck = None
+    error: str | None = None
+    signal_name: str | None = None
+    stuck: str | None = None
     started = time.perf_counter()
     try:
         while True:
@@ -125,9 +126,9 @@ def tick_loop(
                 break
             clock.sleep(period_s)
     except RunStopped as caught:
-        stop = stops.resolve(caught)
-        status, error = stop.status, f"{stop.message}; the tree was halted"
-        signal_name, stuck = stop.signal_name, stop.node
+        stopped = stops.resolve(caught)
+        status, error = stopped.status, f"{stopped.message}; the tree was halted"
+        signal_name, stuck = stopped.signal_name, stopped.node
         _halt(tree, stops, watchdog)
     except KeyboardInterrupt:  # raised by a node itself, or no handler installed
         status, error = "INTERRUPTED", "interrupted (KeyboardInterrupt); the tree was halted"
@@ -145,9 +146,9 @@ def tick_loop(
         _write_traceback(folder)
         _halt(tree, stops, watchdog)
     except Exception as exc:  # a bug or a simulation failure: keep the traceback
-        node = node_in_traceback(exc.__traceback__)
+        where = node_in_traceback(exc.__traceback__)
         status = "ERROR"
-        error = f"{type(exc).__name__}: {exc}" + (f" (in {node})" if node else "")
+        error = f"{type(exc).__name__}: {exc}" + (f" (in {where})" if where else "")
         _write_traceback(folder)
         _halt(tree, stops, watchdog)
     finally:

@@ -10,6 +10,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import cv2
 import numpy as np
@@ -98,7 +99,7 @@ class H264Writer:
     def __init__(self, path: Path, fps: float):
         self.path = Path(path)
         self.fps = float(fps)
-        self._frames = None
+        self._frames: Any = None  # ffmpeg's frame generator, started by the first frame
         self.count = 0
 
     def write(self, image: np.ndarray) -> None:
