@@ -134,6 +134,7 @@ def test_the_plain_display_logs_lines_without_colour():
     assert not ANSI.search(stream.getvalue())
 
 
+@pytest.mark.slow  # a whole run on the wall clock
 def test_scene_yaml_records_the_seed_and_time_limit_used(tmp_path):
     from tests.hardware.test_hardware_backend import TREE, robot_file, targets_xyz
 

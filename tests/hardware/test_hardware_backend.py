@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import pytest
 import yaml
 from typer.testing import CliRunner
 
@@ -65,6 +66,7 @@ def run(tmp_path: Path, xyz) -> tuple[int, dict, str]:
     return result.exit_code, summary, result.output
 
 
+@pytest.mark.slow  # a whole run on the wall clock
 def test_tree_runs_on_hardware_adapters_named_in_the_robot_file(tmp_path):
     code, summary, output = run(tmp_path, targets_xyz())
     assert code == 0, output
@@ -74,6 +76,7 @@ def test_tree_runs_on_hardware_adapters_named_in_the_robot_file(tmp_path):
     assert (tmp_path / "run/time_series.csv").is_file()
 
 
+@pytest.mark.slow  # a whole run on the wall clock
 def test_measured_errors_decide_on_hardware(tmp_path):
     xyz = targets_xyz()
     xyz[1][0] += 0.1  # feature 2 is 10 cm off its target
@@ -108,6 +111,7 @@ class PerceiveTableHeight(TaskNode, SyncActionNode):
 """
 
 
+@pytest.mark.slow  # a whole run on the wall clock
 def test_hardware_runs_perceive_the_table_height_without_simulated_noise(tmp_path):
     """The 8 mm height noise belongs to the simulation; a hardware run gets the scene's
     height as it is."""

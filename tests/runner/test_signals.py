@@ -18,7 +18,11 @@ EXIT_CODES = {signal.SIGINT: 130, signal.SIGTERM: 143}
 NAMES = {signal.SIGINT: "SIGINT", signal.SIGTERM: "SIGTERM"}
 
 
-@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+@pytest.mark.parametrize(
+    "signum",
+    [pytest.param(signal.SIGINT, marks=pytest.mark.slow), signal.SIGTERM],  # one in the fast loop
+    ids=["SIGINT", "SIGTERM"],
+)
 def test_signal_during_start_up(tmp_path, signum):
     out = tmp_path / "run"
     cli = CliProcess(["run", str(ROOT / "trees/deformation_control.xml"), "--scene",
@@ -36,7 +40,11 @@ def test_signal_during_start_up(tmp_path, signum):
     assert "Traceback" not in stderr and "INTERRUPTED" in stdout
 
 
-@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+@pytest.mark.parametrize(
+    "signum",
+    [signal.SIGINT, pytest.param(signal.SIGTERM, marks=pytest.mark.slow)],  # one in the fast loop
+    ids=["SIGINT", "SIGTERM"],
+)
 def test_signal_mid_run_commits_every_transition(tmp_path, signum):
     tree = write(tmp_path / "forever.xml", FOREVER)
     out = tmp_path / "run"

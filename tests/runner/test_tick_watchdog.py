@@ -73,6 +73,7 @@ def test_a_node_that_swallows_the_stop_ends_the_process_with_a_summary(tmp_path)
     assert "did not give control back" in summary["error"] and "so the process was ended" in stderr
 
 
+@pytest.mark.slow  # a run on the wall clock
 def test_the_hardware_watchdog_ends_the_run_and_is_recorded(tmp_path):
     from tests.hardware.test_hardware_backend import robot_file, targets_xyz
 

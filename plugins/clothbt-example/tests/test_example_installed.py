@@ -31,6 +31,7 @@ def test_entry_points_register_the_nodes_with_the_package_as_origin():
         assert "clothbt-example" in manifest.origin, manifest.origin
 
 
+@pytest.mark.slow  # a clothbt process
 def test_clothbt_nodes_lists_them_with_kind_ports_and_origin():
     result = clothbt("nodes", "--no-builtin", "--format", "json")
     assert result.returncode == 0, result.stderr
@@ -42,6 +43,7 @@ def test_clothbt_nodes_lists_them_with_kind_ports_and_origin():
     assert "feature_xy" in ports and "its xy in the world frame" in ports
 
 
+@pytest.mark.slow  # a clothbt process
 @pytest.mark.parametrize("tree", ["farthest_feature.xml", "guarded_deformation_control.xml"])
 def test_the_shipped_trees_validate(tree):
     path = Path(__file__).parents[1] / "clothbt_example" / "trees" / tree
