@@ -182,7 +182,8 @@ class HookTable:
         own = node.__dict__.get("tick")  # normally None: the class's tick
         self._wrapped[id(node)] = own
         real_tick = own if own is not None else type(node).tick.__get__(node)
-        node.tick = self._hooked_tick(node, real_tick)
+        # an instance attribute shadows the class's tick while the node is hooked
+        node.tick = self._hooked_tick(node, real_tick)  # type: ignore[method-assign]
 
     def _unwrap_if_unused(self, node: TreeNode) -> None:
         uid = node.uid
@@ -196,7 +197,7 @@ class HookTable:
         if own is None:
             del node.tick
         else:
-            node.tick = own
+            node.tick = own  # type: ignore[method-assign]
 
     def _forget(self, position: int, uid: int, hook: Hook) -> None:
         with self._lock:

@@ -82,7 +82,8 @@ class Groot2Publisher:
         self._board = StatusBoard(nodes)
         self._hooks = HookTable({n.uid: n for n in nodes}, tree.root, self._announce)
         self._tree_id = uuid.uuid4().bytes
-        self._unsubscribe = None  # set while the tree is observed (ticking thread)
+        # set while the tree is observed (ticking thread)
+        self._unsubscribe: Callable[[], None] | None = None
         self._want_observing = False
         self._peers = 0
         self._last_request = time.monotonic()
@@ -107,8 +108,8 @@ class Groot2Publisher:
             p.BLACKBOARD: self._blackboard,
             p.HOOK_INSERT: self._hook_insert,
             p.BREAKPOINT_UNLOCK: self._breakpoint_unlock,
-            p.REMOVE_ALL_HOOKS: lambda frames: self._hooks.remove_all() or [],
-            p.DISABLE_ALL_HOOKS: lambda frames: self._hooks.enable_all(False) or [],
+            p.REMOVE_ALL_HOOKS: self._remove_all_hooks,
+            p.DISABLE_ALL_HOOKS: self._disable_all_hooks,
             p.HOOK_REMOVE: self._hook_remove,
             p.HOOKS_DUMP: self._hooks_dump,
             p.TOGGLE_RECORDING: self._toggle_recording,
@@ -221,6 +222,14 @@ class Groot2Publisher:
         elif not want and self._unsubscribe is not None:
             self._unsubscribe()
             self._unsubscribe = None
+
+    def _remove_all_hooks(self, frames: list[bytes]) -> list[bytes]:
+        self._hooks.remove_all()
+        return []
+
+    def _disable_all_hooks(self, frames: list[bytes]) -> list[bytes]:
+        self._hooks.enable_all(False)
+        return []
 
     def _update_wanted(self) -> None:
         want = self._peers > 0 or self._board.recording
@@ -384,7 +393,7 @@ class Groot2Publisher:
 
 def _port_keys(nodes) -> set[str]:
     """The blackboard keys the ports of these nodes point at."""
-    keys = set()
+    keys: set[str] = set()
     for node in nodes:
         config = node.config
         keys.update(b.key for b in config.inputs.values() if b.key and b.key[:1] != "@")

@@ -23,7 +23,8 @@ def _bins(values: list[Any]) -> list[tuple[str, Any]]:
     distinct = sorted(set(values), key=lambda v: (isinstance(v, str), v))
     if len(distinct) <= MAX_BINS or isinstance(distinct[0], str):
         return [(f"{v:g}" if isinstance(v, float) else str(v), v) for v in distinct]
-    edges = sorted({quantile(values, i / MAX_BINS) for i in range(MAX_BINS + 1)})
+    cuts = (quantile(values, i / MAX_BINS) for i in range(MAX_BINS + 1))
+    edges = sorted({cut for cut in cuts if cut is not None})
     return [
         (f"{lo:.2f}-{hi:.2f}", (lo, hi, i == len(edges) - 2))
         for i, (lo, hi) in enumerate(itertools.pairwise(edges))

@@ -60,7 +60,7 @@ def check_tree(tree: Path, plugin_dirs: list[Path], tree_id: str | None, stream:
     if not tree.is_file():
         raise SweepSetupError(f"{tree}: file not found")
     try:
-        factory = task_factory(plugin_dirs, lambda message: stream.write(f"warning: {message}\n"))
+        factory = task_factory(plugin_dirs, lambda note: print(f"warning: {note}", file=stream))
         factory.register_behavior_tree_from_file(tree)
         factory.create_tree(tree_id, clock=ManualClock())
     except RunSetupError as exc:
