@@ -40,10 +40,10 @@ def sample_ns(tree, nodes: int) -> float:
     gc.collect()  # what the previous configuration left behind is not this one's cost
     for _ in range(ticks // 10):
         tick()
-    start = time.perf_counter_ns()
+    start = time.process_time_ns()
     for _ in range(ticks):
         tick()
-    return (time.perf_counter_ns() - start) / (ticks * nodes)
+    return (time.process_time_ns() - start) / (ticks * nodes)
 
 
 @contextlib.contextmanager
