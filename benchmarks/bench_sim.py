@@ -45,7 +45,7 @@ def bare_pybullet(scene: SceneConfig) -> tuple[int, int]:
     )
     p.changeDynamics(top, -1, lateralFriction=table.friction, physicsClientId=client)
     cloth = scene.cloth
-    grid = ClothGrid(cloth.resolution[0], cloth.resolution[1], *cloth.size)
+    grid = ClothGrid(*cloth.resolution, *cloth.size, cloth.triangulation)
     body = p.loadSoftBody(
         str(grid.write_obj()),
         basePosition=[*cloth.pose.position, table.height + cloth.physics.collision_margin],

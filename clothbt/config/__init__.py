@@ -14,6 +14,7 @@ from ._robot import (
     RobotConfig,
 )
 from ._scene import (
+    FOLD_MAX_BENDING_STIFFNESS,
     CameraConfig,
     ClothConfig,
     ClothPhysics,
@@ -26,6 +27,7 @@ from ._scene import (
 from ._types import PlanarPose, Pose3D, resolve_path
 
 __all__ = [
+    "FOLD_MAX_BENDING_STIFFNESS",
     "ArmConfig",
     "BaseConfig",
     "CameraConfig",

@@ -8,7 +8,7 @@ corner at (-size[0]/2, -size[1]/2), u grows along x and v along y.
 from __future__ import annotations
 
 import math
-from typing import Annotated
+from typing import Annotated, Literal
 
 from pydantic import AfterValidator, Field, model_validator
 
@@ -57,13 +57,27 @@ class ClothPhysics(StrictModel):
     collision_margin: PositiveFloat = Field(default=0.005, description="m")
 
 
+# A folded flap holds on the table only while the bending springs are weaker than its
+# friction: measured on 2.2 x 0.75 m cloths (31 x 11 and 61 x 21 grids, friction 1.0),
+# a corner folded over stays folded for the length of a run at bending stiffness <= 0.2,
+# stands up in a 6 cm crease at 0.5 and springs back within 2 s at the default 2.0.
+FOLD_MAX_BENDING_STIFFNESS = 0.3
+
+
 class Perturbation(StrictModel):
     """A hidden helper gripper grasps the cloth at `grasp` (uv), holding every vertex
     within `radius`, and moves it by `move` (dx, dy in m, world frame) over `duration` s,
     turning the held part by `turn` about the grasp point (yaw, rad, counter-clockwise seen
     from above), rising up to `lift` m half way and back down, then lets go. Cloth within
-    `pin_radius` of each `pin` point (uv) is held where it lies meanwhile (a second hand)."""
+    `pin_radius` of each `pin` point (uv) is held where it lies meanwhile (a second hand).
 
+    `kind` names what the move does to the cloth (checked against the parameters when
+    given): "slide" (dragged along the table: no lift, no turn), "swing" (turned about the
+    grasp point) or "fold" (a corner or edge lifted and laid over the cloth, its markers
+    face down: needs a lift at least a quarter of the move, and a cloth soft enough to stay
+    folded, see `FOLD_MAX_BENDING_STIFFNESS`)."""
+
+    kind: Literal["slide", "swing", "fold"] | None = None
     grasp: UV
     move: Vec2
     lift: NonNegativeFloat = 0.0
@@ -75,10 +89,33 @@ class Perturbation(StrictModel):
         default=0.02, description="m, cloth held within this distance of the grasp point"
     )
 
+    @model_validator(mode="after")
+    def _parameters_fit_the_kind(self) -> Perturbation:
+        distance = math.hypot(*self.move)
+        if self.kind == "slide" and (self.lift > 0.0 or self.turn != 0.0):
+            raise ValueError(
+                "kind: slide moves the cloth along the table: set lift and turn to 0 "
+                "(or kind: swing for a turn, kind: fold for a lift)"
+            )
+        if self.kind == "swing" and self.turn == 0.0:
+            raise ValueError("kind: swing needs a turn (rad); without one it is a slide")
+        if self.kind == "fold" and self.lift < 0.25 * distance:
+            raise ValueError(
+                f"kind: fold lays the grasped part over the cloth: lift ({self.lift} m) must "
+                f"be at least a quarter of the move ({distance:.3f} m), or the part is "
+                f"dragged instead of folded"
+            )
+        return self
+
 
 class ClothConfig(StrictModel):
     size: PositiveVec2 = Field(description="m, along the cloth x and y")
     resolution: tuple[GridCount, GridCount] = Field(description="grid vertices along x, y")
+    triangulation: Literal["diagonal", "diamond"] = Field(
+        default="diagonal",
+        description="cells split along one diagonal everywhere, or along the one square to "
+        "the direction of the centre ('diamond': corners fold flat along i +- j = const)",
+    )
     mass: PositiveFloat = Field(description="kg, whole cloth")
     friction: NonNegativeFloat = 0.5
     pose: PlanarPose = Field(
@@ -90,6 +127,19 @@ class ClothConfig(StrictModel):
     )
     physics: ClothPhysics = Field(default_factory=ClothPhysics)
     texture: ExistingFile | None = Field(default=None, description="image mapped by the uv")
+
+    @model_validator(mode="after")
+    def _folds_can_hold(self) -> ClothConfig:
+        stiffness = self.physics.bending_stiffness
+        folds = [i for i, p in enumerate(self.initial) if p.kind == "fold"]
+        if folds and self.physics.use_bending_springs and stiffness > FOLD_MAX_BENDING_STIFFNESS:
+            raise ValueError(
+                f"initial[{folds[0]}] is a fold, but with physics.bending_stiffness "
+                f"{stiffness:g} the simulated cloth springs back open: set "
+                f"physics.bending_stiffness to at most {FOLD_MAX_BENDING_STIFFNESS:g} "
+                f"(0.1 holds folds flat)"
+            )
+        return self
 
 
 class FeatureConfig(StrictModel):

@@ -25,7 +25,7 @@ class SimCloth:
     def __init__(self, client: int, scene: SceneConfig, cache_dir: Path | None = None):
         cloth = scene.cloth
         self._client = client
-        self.grid = ClothGrid(cloth.resolution[0], cloth.resolution[1], *cloth.size)
+        self.grid = ClothGrid(*cloth.resolution, *cloth.size, cloth.triangulation)
         self._physics = cloth.physics
         self._limits = scene.simulation
         obj_path = self.grid.write_obj(cache_dir)

@@ -4,6 +4,12 @@ Vertex (i, j), i along the cloth x (0..nx-1) and j along y (0..ny-1), has index
 ``j * nx + i`` and uv ``(i / (nx - 1), j / (ny - 1))``: exactly one uv per vertex, so a
 texture maps without seams (row ``(1 - v) * H`` of the image). Positions are in the cloth
 frame: origin at the cloth centre, z up.
+
+Triangulation (`TRIANGULATIONS`): "diagonal" splits every cell along its (i, j)-(i+1, j+1)
+diagonal; "diamond" splits each cell along the diagonal square to the direction of the
+cloth's centre, so that near every corner the lines i +- j = const across the corner run
+along triangle edges: a corner folded over along such a line folds without stretching a
+spring, and stays folded (across the triangles, the springs push the flap back open).
 """
 
 from __future__ import annotations
@@ -17,6 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
+TRIANGULATIONS = ("diagonal", "diamond")
+
 
 @dataclass(frozen=True)
 class ClothGrid:
@@ -24,6 +32,14 @@ class ClothGrid:
     ny: int
     size_x: float  # m
     size_y: float  # m
+    triangulation: str = "diagonal"
+
+    def __post_init__(self) -> None:
+        if self.triangulation not in TRIANGULATIONS:
+            raise ValueError(
+                f"triangulation must be one of {', '.join(TRIANGULATIONS)} "
+                f"(got {self.triangulation!r})"
+            )
 
     @property
     def vertex_count(self) -> int:
@@ -52,7 +68,16 @@ class ClothGrid:
         i, j = np.meshgrid(np.arange(self.nx - 1), np.arange(self.ny - 1))
         a = (j * self.nx + i).ravel()
         b, c, d = a + 1, a + self.nx, a + self.nx + 1
-        return np.concatenate([np.column_stack([a, b, d]), np.column_stack([a, d, c])])
+        rising = np.ones(a.shape, dtype=bool)
+        if self.triangulation == "diamond":
+            # cells whose centre is below-left or above-right of the cloth's centre are
+            # split along the falling diagonal (i+1, j)-(i, j+1)
+            left = (i.ravel() + 0.5) < 0.5 * (self.nx - 1)
+            below = (j.ravel() + 0.5) < 0.5 * (self.ny - 1)
+            rising = left != below
+        first = np.where(rising[:, None], np.column_stack([a, b, d]), np.column_stack([a, b, c]))
+        second = np.where(rising[:, None], np.column_stack([a, d, c]), np.column_stack([b, d, c]))
+        return np.concatenate([first, second])
 
     @cached_property
     def edges(self) -> np.ndarray:
@@ -88,20 +113,27 @@ class ClothGrid:
         w = np.array([(1 - tx) * (1 - ty), tx * (1 - ty), (1 - tx) * ty, tx * ty])
         return idx, w
 
-    def obj_text(self) -> str:
-        lines = [f"# clothbt cloth grid {self.nx} x {self.ny}, {self.size_x} x {self.size_y} m"]
+    def obj_text(self, back_side: bool = False) -> str:
+        """The grid as a Wavefront .obj; `back_side` reverses every triangle's winding
+        (its faces look down when the cloth lies flat)."""
+        lines = [
+            f"# clothbt cloth grid {self.nx} x {self.ny}, {self.size_x} x {self.size_y} m, "
+            f"{self.triangulation} triangles"
+        ]
         lines += [f"v {x:.6f} {y:.6f} {z:.6f}" for x, y, z in self.rest_positions_in_cloth]
         lines += [f"vt {u:.6f} {v:.6f}" for u, v in self.uv]
-        lines += [f"f {a}/{a} {b}/{b} {c}/{c}" for a, b, c in self.triangles + 1]
+        triangles = self.triangles[:, ::-1] if back_side else self.triangles
+        lines += [f"f {a}/{a} {b}/{b} {c}/{c}" for a, b, c in triangles + 1]
         return "\n".join(lines) + "\n"
 
-    def write_obj(self, cache_dir: Path | None = None) -> Path:
+    def write_obj(self, cache_dir: Path | None = None, back_side: bool = False) -> Path:
         """Write the .obj once per grid into the cache folder and return its path."""
-        text = self.obj_text()
+        text = self.obj_text(back_side)
         digest = hashlib.sha1(text.encode()).hexdigest()[:12]
         folder = Path(cache_dir) if cache_dir is not None else default_cache_dir()
         folder.mkdir(parents=True, exist_ok=True)
-        path = folder / f"cloth_{self.nx}x{self.ny}_{digest}.obj"
+        side = "_back" if back_side else ""
+        path = folder / f"cloth_{self.nx}x{self.ny}{side}_{digest}.obj"
         if not path.is_file():
             # write-then-rename: parallel runs never read a half-written file
             fd, tmp = tempfile.mkstemp(dir=folder, suffix=".obj.tmp")

@@ -13,7 +13,7 @@ the whole image every time, which gives the same estimates at several times the 
 from __future__ import annotations
 
 import tempfile
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
 
@@ -32,6 +32,7 @@ from clothbt.perception import (
 )
 
 from ._cloth_mesh import ClothGrid
+from .camera_back_side import ClothBackSide
 from .camera_culling import LinkCuller
 from .camera_projection import projection_matrix, view_matrix
 from .camera_windows import MarkerWindows, PixelWindow
@@ -77,7 +78,8 @@ class TinyRendererCamera:
 
     Images are BGR uint8 (OpenCV's order). `pixel_noise_std` (grey levels) adds seeded
     Gaussian noise to every rendered pixel. Pixels outside the rendered windows are
-    `background` grey.
+    `background` grey. With a `back_side` (and `cloth_positions()`, the cloth's vertices in
+    grid order), parts of the cloth turned over show its plain back (`camera_back_side`).
     """
 
     def __init__(
@@ -91,7 +93,11 @@ class TinyRendererCamera:
         seed: int = 0,
         background: int = 128,
         never_cull: Sequence[int] = (),
+        back_side: ClothBackSide | None = None,
+        cloth_positions: Callable[[], np.ndarray] | None = None,
     ):
+        if (back_side is None) != (cloth_positions is None):
+            raise ValueError("a back side needs the cloth's positions (and the other way)")
         if camera.distortion.size and np.any(camera.distortion != 0.0):
             raise ValueError("TinyRenderer renders undistorted images: use zero distortion")
         if pixel_noise_std < 0:
@@ -105,14 +111,18 @@ class TinyRendererCamera:
         self._rng = np.random.default_rng(seed)
         self._background = int(background)
         self._culler = LinkCuller(client, camera, never_cull)
+        self.back_side = back_side
+        self._cloth_positions = cloth_positions
+        self._turned_over: np.ndarray | None = None  # cloth positions, when some face away
 
     def _render(self, window: PixelWindow) -> np.ndarray:
         box = (window.col0, window.row0, window.width, window.height)
-        _, _, rgba, _, _ = p.getCameraImage(
+        projection = projection_matrix(self.camera, self._near, self._far, box)
+        _, _, rgba, depth, _ = p.getCameraImage(
             window.width,
             window.height,
             self._view,
-            projection_matrix(self.camera, self._near, self._far, box),
+            projection,
             shadow=0,
             renderer=p.ER_TINY_RENDERER,
             flags=p.ER_NO_SEGMENTATION_MASK,
@@ -120,17 +130,34 @@ class TinyRendererCamera:
         )
         pixels = np.asarray(rgba, dtype=np.uint8).reshape(window.height, window.width, 4)
         bgr = np.ascontiguousarray(pixels[:, :, 2::-1])
+        if self.back_side is not None and self._turned_over is not None:
+            back, back_depth = self.back_side.render(
+                self._turned_over, window.width, window.height, self._view, projection
+            )
+            nearer = back_depth < np.asarray(depth, np.float32).reshape(back_depth.shape)
+            bgr[nearer] = back[nearer]
         if self._noise_std > 0.0:
             noise = self._rng.normal(0.0, self._noise_std, bgr.shape)
             bgr = np.clip(bgr + noise, 0, 255).astype(np.uint8)
         return bgr
 
+    def _look_for_turned_over_cloth(self) -> None:
+        """Once per image: the back side is drawn only when some triangle faces away."""
+        self._turned_over = None
+        if self.back_side is None or self._cloth_positions is None:
+            return
+        positions = self._cloth_positions()
+        if self.back_side.faces_away(positions, self.camera.position_in_world):
+            self._turned_over = positions
+
     def render(self) -> np.ndarray:
         """The full image."""
+        self._look_for_turned_over_cloth()
         return self._render(PixelWindow(0, 0, self.camera.width, self.camera.height))
 
     def render_windows(self, windows: Sequence[PixelWindow]) -> np.ndarray:
         """A full-size image in which only `windows` (disjoint) are rendered."""
+        self._look_for_turned_over_cloth()
         image = np.full((self.camera.height, self.camera.width, 3), self._background, np.uint8)
         with self._culler.rendering(windows) as hidden_per_window:
             for window, hidden in zip(windows, hidden_per_window, strict=True):
@@ -210,6 +237,8 @@ class SimCameraFeatureSensor:
             pixel_noise_std=pixel_noise_std,
             seed=scene.seed if seed is None else seed,
             never_cull=(cloth.body_id,),
+            back_side=ClothBackSide(cloth.grid, plain_colour(texture.image)),
+            cloth_positions=cloth.positions,
         )
         plane_height = scene.table.height + scene.cloth.physics.collision_margin
         estimator = MarkerFeatureEstimator(
@@ -316,7 +345,16 @@ def build_scene_renderer(world: SimWorld, scene: SceneConfig | None = None) -> T
         block.resolution[0], block.resolution[1], block.fov_deg, block.position,
         block.look_at, block.up,
     )  # fmt: skip
-    return TinyRendererCamera(world.client, camera)
+    return TinyRendererCamera(
+        world.client, camera, back_side=ClothBackSide(world.cloth_grid),
+        cloth_positions=world.cloth_vertices,
+    )  # fmt: skip
+
+
+def plain_colour(texture_rgb: np.ndarray) -> tuple[int, int, int]:
+    """RGB of a cloth texture's dominant colour (the cloth around its markers)."""
+    median = np.median(np.asarray(texture_rgb).reshape(-1, 3), axis=0)
+    return (int(median[0]), int(median[1]), int(median[2]))
 
 
 def marker_windows(grid: ClothGrid, texture: MarkerTexture, scene: SceneConfig) -> MarkerWindows:

@@ -64,7 +64,8 @@ class MarkerWindows:
     it. Those points are fixed in uv; their positions are interpolated from the mesh
     every frame and projected. `margin_px` pads each window against rounding.
     The grid is `ClothGrid`'s: vertex (i, j) at uv (i / (nx-1), j / (ny-1)), cells split
-    along their (i, j)-(i+1, j+1) diagonal.
+    along one of their diagonals (both families of diagonal lines are crossed: extra
+    points on the square's outline never loosen the bound).
     """
 
     def __init__(
@@ -113,9 +114,11 @@ def _outline_samples(grid: ClothGrid, centre: np.ndarray, half: np.ndarray) -> n
     cells = np.array([grid.nx - 1, grid.ny - 1], dtype=float)  # uv -> grid units
     points = [corners]
     for a, b in zip(corners, np.roll(corners, -1, axis=0), strict=True):
-        # crossings with the lines i = const, j = const and the diagonals i - j = const
+        # crossings with the lines i = const, j = const and the diagonals i -+ j = const
         ga, gb = a * cells, b * cells
-        for fa, fb in ((ga[0], gb[0]), (ga[1], gb[1]), (ga[0] - ga[1], gb[0] - gb[1])):
+        lines = ((ga[0], gb[0]), (ga[1], gb[1]), (ga[0] - ga[1], gb[0] - gb[1]),
+                 (ga[0] + ga[1], gb[0] + gb[1]))  # fmt: skip
+        for fa, fb in lines:
             if abs(fb - fa) < 1e-12:
                 continue
             lo, hi = sorted((fa, fb))
