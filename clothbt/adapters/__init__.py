@@ -6,6 +6,7 @@ package stays free of PyBullet).
 
 from __future__ import annotations
 
+from ._cloth import ClothObservation, ClothSensor
 from ._errors import AdapterError
 from ._protocols import (
     Arm,
@@ -21,6 +22,8 @@ __all__ = [
     "AdapterError",
     "Arm",
     "Clock",
+    "ClothObservation",
+    "ClothSensor",
     "FeatureFrame",
     "FeatureSensor",
     "Gripper",

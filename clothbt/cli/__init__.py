@@ -8,6 +8,7 @@ import sys
 from . import nodes as _nodes  # noqa: F401  (registers the command)
 from . import plot as _plot  # noqa: F401
 from . import run as _run  # noqa: F401
+from . import scenes_random as _scenes_random  # noqa: F401
 from . import schema as _schema  # noqa: F401
 from . import validate as _validate  # noqa: F401
 from ._common import app, fail, make_factory

@@ -18,12 +18,17 @@ from __future__ import annotations
 
 from ._generate import SceneGenerationError, generate_scene
 from ._ranges import DIFFICULTIES, HARD, NORMAL, SceneRanges
+from ._reach import SHIPPED_ROBOTS, long_side_standing_pose
+from ._yaml import scene_yaml
 
 __all__ = [
     "DIFFICULTIES",
     "HARD",
     "NORMAL",
+    "SHIPPED_ROBOTS",
     "SceneGenerationError",
     "SceneRanges",
     "generate_scene",
+    "long_side_standing_pose",
+    "scene_yaml",
 ]

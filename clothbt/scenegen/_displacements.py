@@ -85,14 +85,15 @@ def _entry(kind: str, grasp_uv, move_world, **extra) -> dict:
 def slide(
     rng: np.random.Generator, end: int, size: np.ndarray, yaw: float, scale: float = 1.0
 ) -> Displacement:
-    """The whole `end` dragged along the table: inwards by 5-15 cm and sideways by 8-20 cm
-    (either way), as the shipped large cloth's ends are; `scale` shrinks the move."""
+    """The whole `end` dragged sideways along the table by 10-22 cm (either way), and by up
+    to 4 cm outwards or 6 cm inwards (pushed further in, the cloth bunches into folds that
+    hide markers); `scale` shrinks the move."""
     length, width = size
     inward = 1.0 if end == 0 else -1.0
     grasp = np.array([(end - 0.5) * length, 0.0])
     radius = float(rng.uniform(0.45, 0.55)) * width
     move = scale * np.array(
-        [inward * rng.uniform(0.05, 0.15), rng.choice([-1, 1]) * rng.uniform(0.08, 0.2)]
+        [inward * rng.uniform(-0.04, 0.06), rng.choice([-1, 1]) * rng.uniform(0.1, 0.22)]
     )
     world = rotation(yaw) @ move
     entry = _entry("slide", (end, 0.5), world, radius=round(radius, 4), duration=2.0)
@@ -102,22 +103,21 @@ def slide(
 def swing(
     rng: np.random.Generator, end: int, size: np.ndarray, yaw: float, scale: float = 1.0
 ) -> Displacement:
-    """The `end` turned by 0.4-0.9 rad about its middle (either way) and moved by 5-20 cm,
-    the other end held still meanwhile, as the shipped condition 2 is; `scale` shrinks the
-    turn and the move."""
+    """The `end` turned by 0.3-0.6 rad about its middle (either way), moved sideways by
+    5-15 cm and outwards by up to 5 cm, the rest of the cloth dragged along (held still,
+    the cloth between would bunch up); `scale` shrinks the turn and the move."""
     length, width = size
     inward = 1.0 if end == 0 else -1.0
     grasp = np.array([(end - 0.5) * length, 0.0])
     radius = float(rng.uniform(0.4, 0.5)) * width
-    turn = scale * float(rng.choice([-1, 1]) * rng.uniform(0.4, 0.9))
+    turn = scale * float(rng.choice([-1, 1]) * rng.uniform(0.3, 0.6))
     move = scale * np.array(
-        [inward * rng.uniform(0.05, 0.2), rng.choice([-1, 1]) * rng.uniform(0.05, 0.2)]
+        [-inward * rng.uniform(0.0, 0.05), rng.choice([-1, 1]) * rng.uniform(0.05, 0.15)]
     )
     world = rotation(yaw) @ move
     entry = _entry(
-        "swing", (end, 0.5), world, radius=round(radius, 4), turn=round(turn, 4),
-        pin=[[float(1 - end), 0.5]], pin_radius=round(0.5 * width, 4), duration=3.0,
-    )  # fmt: skip
+        "swing", (end, 0.5), world, radius=round(radius, 4), turn=round(turn, 4), duration=3.0
+    )
     return Displacement("swing", entry, grasp, radius, move_xy=move, turn=turn)
 
 

@@ -43,6 +43,7 @@ from ._reach import SHIPPED_ROBOTS, depth_reached, robot_geometry
 _DIFFICULTY_CODE = {"normal": 0, "hard": 1}
 HEIGHT_STEP = 0.025  # m
 MAX_DRAWS = 500
+ON_TABLE_MARGIN = 0.05  # m the predicted cloth keeps from the edges (the cloth drags along)
 _STATS: dict[str, int] = {}
 
 
@@ -135,7 +136,9 @@ def _displacements(
                                                  ranges.slides_or_swings[1] + 1)))  # fmt: skip
     result: list[Displacement] = []
     for end in rng.permutation(free_ends)[:moves]:
-        make = slide if rng.random() < 0.5 else swing
+        # one swing at most: a second one, pinning the first end, crumples the cloth
+        swung = any(d.kind == "swing" for d in result)
+        make = swing if not swung and rng.random() < 0.5 else slide
         result.append(make(rng, int(end), cloth.size, cloth.yaw, ranges.move_scale))
     others = np.array([f.xy for f in features])
     cell = cloth.size / (np.array(grid) - 1)
@@ -182,7 +185,7 @@ def _stays_on_table(
 ) -> bool:  # fmt: skip
     points = np.concatenate([_boundary(cloth.size), [f.xy for f in features]])
     moved = cloth.to_world(_predict(points, displacements))
-    return bool(table.inside_by(moved).min() >= 0.02)
+    return bool(table.inside_by(moved).min() >= ON_TABLE_MARGIN)
 
 
 def _interior_beyond_reach(

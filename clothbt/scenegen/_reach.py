@@ -105,3 +105,34 @@ def _kinematics(name: str):
     )
 
     return MobileManipulatorKinematics(description_from_robot_config(shipped_robot(name)))
+
+
+def long_side_standing_pose(scene, point_xyz, robot_name: str) -> np.ndarray | None:
+    """The standing pose beside a long side of `scene`'s table from which robot
+    `robot_name` reaches `point_xyz` (m, world), as the nodes choose it
+    (`standing_pose_for_grasp` with the planning reach); None if no long side serves.
+
+    Solved in the table's frame, where a workspace spanning the table's length (plus the
+    base's front) keeps the short sides' poses out."""
+    from clothbt.control import TableTop, UnreachableGoalError
+    from clothbt.control.mpc import BaseKeepOut
+    from clothbt.control.mpc.keep_out import Workspace
+    from clothbt.control.standing_pose import standing_pose_for_grasp
+
+    table = TableTop.from_config(scene.table)
+    local = table.points_in_table(np.asarray(point_xyz, float)[:2])
+    aligned = TableTop((0.0, 0.0), 0.0, table.size_xy, table.top_height)
+    geometry = robot_geometry(robot_name)
+    keep_out = BaseKeepOut(aligned, float(scene.safe_distance), geometry.front())
+    half_length = aligned.half_size_xy[0] + geometry.front()
+    long_sides = Workspace(-half_length, half_length, -100.0, 100.0)
+    try:
+        pose = standing_pose_for_grasp(
+            np.array([local[0], local[1], float(point_xyz[2])]), keep_out,
+            np.asarray(geometry.arm_base), planning_reach(robot_name, float(scene.table.height)),
+            clearance=STANDING_CLEARANCE, workspace=long_sides,
+        )  # fmt: skip
+    except UnreachableGoalError:
+        return None
+    xy = table.centre_xy + table.rotation_table_to_world @ pose[:2]
+    return np.array([xy[0], xy[1], pose[2] + table.yaw])

@@ -10,6 +10,7 @@ displacements) the middle-band features are still beyond reach from both long si
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,20 +19,12 @@ import yaml
 from clothbt.adapters.sim._geometry2d import convex_polygon_distance, rectangle_corners
 from clothbt.config import FOLD_MAX_BENDING_STIFFNESS, load_scene
 from clothbt.control import TableTop
-from clothbt.control._errors import UnreachableGoalError
-from clothbt.control.mpc import BaseKeepOut
-from clothbt.control.mpc.keep_out import Workspace
-from clothbt.control.standing_pose import standing_pose_for_grasp
 from clothbt.perception import PinholeCamera
-from clothbt.scenegen import HARD, NORMAL, generate_scene
-from clothbt.scenegen._reach import (
-    SHIPPED_ROBOTS,
-    planning_reach,
-    robot_geometry,
-    shipped_robot,
-)
+from clothbt.scenegen import HARD, NORMAL, generate_scene, long_side_standing_pose
+from clothbt.scenegen._reach import SHIPPED_ROBOTS, depth_reached, shipped_robot
 
 SEEDS = range(40)
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _load(tmp_path, seed: int, difficulty: str):
@@ -104,25 +97,21 @@ def test_normal_scenes_load_and_keep_their_ranges(tmp_path):
 
 
 def _beyond_reach_from_long_sides(scene, point_xyz, robot_name: str) -> bool:
-    """True when no standing pose along a long side brings `point_xyz` within the robot's
-    planning reach (standing_pose_for_grasp, in the table's frame so a workspace can
-    exclude the short sides' poses)."""
-    table = _table(scene)
-    local = table.points_in_table(np.asarray(point_xyz)[:2])
-    aligned = TableTop((0.0, 0.0), 0.0, table.size_xy, table.top_height)
-    geometry = robot_geometry(robot_name)
-    keep_out = BaseKeepOut(aligned, scene.safe_distance, geometry.front())
-    half = aligned.half_size_xy
-    reach_from_long_sides = Workspace(-half[0] - geometry.front(), half[0] + geometry.front(),
-                                      -10.0, 10.0)  # fmt: skip
-    try:
-        standing_pose_for_grasp(
-            np.array([local[0], local[1], point_xyz[2]]), keep_out, np.asarray(geometry.arm_base),
-            planning_reach(robot_name, scene.table.height), workspace=reach_from_long_sides,
-        )  # fmt: skip
-    except UnreachableGoalError:
-        return True
-    return False
+    return long_side_standing_pose(scene, point_xyz, robot_name) is None
+
+
+def test_the_long_side_pose_check_agrees_with_the_measured_depth():
+    # a point just inside / beyond the band the arm covers from the near long side
+    scene = load_scene(ROOT / "scenes" / "tablecloth.yaml")
+    for name in SHIPPED_ROBOTS:
+        depth = depth_reached(name, scene.table.height, scene.safe_distance)
+        edge = -0.5 * scene.table.size[1]
+        inside = (0.0, edge + depth - 0.01, scene.table.height + 0.01)  # as reach is measured
+        beyond = (0.0, edge + depth + 0.01, scene.table.height + 0.01)
+        pose = long_side_standing_pose(scene, inside, name)
+        assert pose is not None and pose[1] < edge  # from the near side, facing +y
+        assert abs(pose[2] - math.pi / 2) < 1e-6
+        assert long_side_standing_pose(scene, beyond, name) is None
 
 
 def test_hard_scenes_fold_corners_and_keep_middle_features_beyond_reach(tmp_path):
