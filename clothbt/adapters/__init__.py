@@ -16,7 +16,9 @@ from ._protocols import (
     Gripper,
     MobileBase,
     SteppedClock,
+    TableHeightSensor,
 )
+from ._table_height import KnownTableHeight
 
 __all__ = [
     "AdapterError",
@@ -27,6 +29,8 @@ __all__ = [
     "FeatureFrame",
     "FeatureSensor",
     "Gripper",
+    "KnownTableHeight",
     "MobileBase",
     "SteppedClock",
+    "TableHeightSensor",
 ]

@@ -7,8 +7,7 @@ from pathlib import Path
 
 import typer
 
-from ..runner import RunOutcome, RunRequest, RunSetupError, TextProgress, summary_table
-from ..runner._request import MAX_SEED
+from ..runner import MAX_SEED, RunOutcome, RunRequest, RunSetupError, TextProgress, summary_table
 from ._common import PluginsOption, app, fail
 
 

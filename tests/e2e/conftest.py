@@ -22,7 +22,8 @@ def simulate(tree: str | Path | None, scene: str, tmp_path: Path, *, robot: str 
         tree_file.write_text(tree_text)
     else:
         tree_file = ROOT / "trees" / str(tree)
-    scene_path = SCENES / scene if (SCENES / scene).exists() else ROOT / "scenes" / scene
+    scene_path = next(p for p in (SCENES / scene, ROOT / "scenes" / scene, Path(scene))
+                      if p.exists())  # fmt: skip
     options.setdefault("features", "ground_truth")
     request = RunRequest(
         tree_file=tree_file, robot_file=ROOT / "robots" / f"{robot}.yaml", scene_file=scene_path,
