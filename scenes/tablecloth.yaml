@@ -28,7 +28,7 @@ features:                         # 1-4 near the corners, 5 and 6 on the middle 
   - {id: 6, uv: [0.7, 0.5], marker: 6}
 targets: {}
 tolerance: 0.03
-camera: {position: [0.0, 0.0, 2.31], look_at: [0.0, 0.0, 0.28], fov_deg: 60, resolution: [960, 720], rate_hz: 30}
+camera: {position: [0.0, 0.0, 2.31], look_at: [0.0, 0.0, 0.28], fov_deg: 60, resolution: [1280, 960], rate_hz: 30}   # 6 cm markers 25 px wide
 robot_start: {position: [0.0, -0.925], yaw: 1.5708}     # facing the table, 0.10 m from it
 robot_start_for:
   husky_xarm6: {position: [0.0, -1.185], yaw: 1.5708}   # longer base, same clearance

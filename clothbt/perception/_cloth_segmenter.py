@@ -2,12 +2,13 @@
 
 Within the table top's image (known from the camera's calibration and the table's
 geometry), a pixel is cloth when its colour differs from the table's by more than
-`min_difference` in CIE Lab (a and b in full, lightness weighted by `lightness_weight`:
-shading changes lightness more than hue). The table's colour is measured in every image,
-as the median of a band `ring_m` wide just inside the table's edge (most of which the cloth
-leaves bare), unless it is given. Speckle is opened away and seams closed; the largest
-region, its holes filled (markers, creases), is the cloth; its outer contour, back-projected
-onto the table plane, is the outline.
+`min_difference` in CIE Lab (OpenCV's 8-bit scale) along a, b or half the lightness
+(shading changes lightness more than hue), whichever differs most. The table's colour is
+measured in every image, as the median of a band `ring_m` wide just inside the table's edge
+(most of which the cloth leaves bare), unless it is given. Speckle is opened away and seams
+closed; the largest region, its holes filled (markers, creases), is the cloth; its outer
+contour, half a pixel out (contours run through the boundary pixels' centres) and
+back-projected onto the table plane, is the outline.
 
 Anything over the table that is not table-coloured counts as cloth: look with the arm out
 of the camera's view (the robot's survey pose).
@@ -57,8 +58,7 @@ class ClothSegmenter:
         plane_height: float,
         *,
         table_colour_bgr: tuple[int, int, int] | None = None,
-        min_difference: float = 18.0,
-        lightness_weight: float = 0.5,
+        min_difference: int = 18,
         ring_m: float = 0.03,
         min_area_m2: float = 0.005,
         simplify_px: float = 0.5,
@@ -68,8 +68,7 @@ class ClothSegmenter:
             raise PerceptionError("the table top needs at least 3 corners")
         self.camera = camera
         self.plane_height = float(plane_height)
-        self.min_difference = float(min_difference)
-        self.lightness_weight = float(lightness_weight)
+        self.min_difference = int(min_difference)
         self.min_area_m2 = float(min_area_m2)
         self.simplify_px = float(simplify_px)
         top = np.column_stack([corners, np.full(len(corners), self.plane_height)])
@@ -89,11 +88,12 @@ class ClothSegmenter:
         self._table = cv2.erode(self._table, np.ones((3, 3), np.uint8))  # edge pixels mix
         ring_px = max(2, round(ring_m * self._pixels_per_metre(pixels)))
         inner = cv2.erode(self._table, np.ones((2 * ring_px + 1,) * 2, np.uint8))
-        self._ring = (self._table > 0) & (inner == 0)
-        self._table_lab = None
+        ring = np.flatnonzero(((self._table > 0) & (inner == 0)).ravel())
+        self._ring = ring[:: max(1, len(ring) // 4000)]  # a few thousand pixels are plenty
+        self._table_lab: np.ndarray | None = None
         if table_colour_bgr is not None:
             bgr = np.asarray(table_colour_bgr, np.uint8).reshape(1, 1, 3)
-            self._table_lab = cv2.cvtColor(bgr, cv2.COLOR_BGR2LAB).reshape(3).astype(np.float32)
+            self._table_lab = cv2.cvtColor(bgr, cv2.COLOR_BGR2LAB).reshape(3)
         self._open = np.ones((3, 3), np.uint8)
         self._close = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (5, 5))
 
@@ -105,10 +105,10 @@ class ClothSegmenter:
         return float(np.linalg.norm(pixels[1] - pixels[0]) / 0.1)
 
     def table_colour_lab(self, lab_roi: np.ndarray) -> np.ndarray:
-        """(3,) Lab (OpenCV 8-bit scale) of the table in this image."""
+        """(3,) uint8 Lab (OpenCV 8-bit scale) of the table in this image."""
         if self._table_lab is not None:
             return self._table_lab
-        return np.median(lab_roi[self._ring], axis=0).astype(np.float32)
+        return np.median(lab_roi.reshape(-1, 3)[self._ring], axis=0).astype(np.uint8)
 
     def mask(self, image: np.ndarray) -> np.ndarray:
         """uint8 (h, w) of the table's region of interest: 255 where cloth is."""
@@ -123,12 +123,11 @@ class ClothSegmenter:
             roi = cv2.cvtColor(roi, cv2.COLOR_GRAY2BGR)
         lab = cv2.cvtColor(roi, cv2.COLOR_BGR2LAB)
         table = self.table_colour_lab(lab)
-        difference = lab.astype(np.float32) - table
-        difference[:, :, 0] *= self.lightness_weight
-        distance = cv2.magnitude(
-            cv2.magnitude(difference[:, :, 0], difference[:, :, 1]), difference[:, :, 2]
-        )
-        cloth = ((distance > self.min_difference).astype(np.uint8) * 255) & self._table
+        scalar = (float(table[0]), float(table[1]), float(table[2]), 0.0)
+        lightness, a, b = cv2.split(cv2.absdiff(lab, scalar))
+        difference = cv2.max(cv2.max(cv2.multiply(lightness, 0.5), a), b)
+        _, cloth = cv2.threshold(difference, self.min_difference, 255, cv2.THRESH_BINARY)
+        cloth = cv2.bitwise_and(cloth, self._table)
         cloth = cv2.morphologyEx(cloth, cv2.MORPH_OPEN, self._open)
         return cv2.morphologyEx(cloth, cv2.MORPH_CLOSE, self._close)
 
@@ -143,6 +142,7 @@ class ClothSegmenter:
         if len(largest) < 3:
             return ClothRegion.empty()
         pixels = largest.reshape(-1, 2).astype(float) + np.array(self.roi[:2], float)
+        pixels = _pushed_out(pixels, 0.5)  # contours run through the boundary pixels' centres
         points = self.camera.back_project_to_plane(pixels, self.plane_height)
         if not np.all(np.isfinite(points)):
             return ClothRegion.empty()
@@ -153,3 +153,18 @@ class ClothSegmenter:
         if area < self.min_area_m2:
             return ClothRegion.empty()
         return ClothRegion(np.ascontiguousarray(outline), area, np.ascontiguousarray(pixels))
+
+
+def _pushed_out(polygon_px: np.ndarray, distance_px: float) -> np.ndarray:
+    """The closed polygon with each vertex moved `distance_px` outwards, along the mean of
+    its two edges' outward normals."""
+    previous, following = np.roll(polygon_px, 1, axis=0), np.roll(polygon_px, -1, axis=0)
+    edges_in, edges_out = polygon_px - previous, following - polygon_px
+    normals = []
+    for edge in (edges_in, edges_out):
+        length = np.maximum(np.linalg.norm(edge, axis=1, keepdims=True), 1e-9)
+        normals.append(np.column_stack([edge[:, 1], -edge[:, 0]]) / length)
+    normal = normals[0] + normals[1]
+    normal /= np.maximum(np.linalg.norm(normal, axis=1, keepdims=True), 1e-9)
+    outward = 1.0 if polygon_area(polygon_px) > 0 else -1.0  # image y points down
+    return polygon_px + outward * distance_px * normal

@@ -34,7 +34,7 @@ class HardwareSession:
         max_time_s: float | None = None, clock=None,
         stage: Callable[[str], None] | None = None,
     ):  # fmt: skip
-        from ..adapters.hardware import build_hardware_adapters
+        from ..adapters.hardware import build_hardware_adapters, hardware_cloth_sensor
 
         stage = stage if stage is not None else (lambda message: None)
         self.robot = robot
@@ -54,8 +54,8 @@ class HardwareSession:
             adapters = self.adapters
             self.services = build_task_context(
                 robot, scene, base=adapters.base, arm=adapters.arm, gripper=adapters.gripper,
-                features=adapters.features, clock=adapters.clock, control_period=self.period_s,
-                seed=seed,
+                features=adapters.features, cloth=hardware_cloth_sensor(adapters, scene),
+                clock=adapters.clock, control_period=self.period_s, seed=seed,
             )  # fmt: skip
         except BaseException:
             self.adapters.close()

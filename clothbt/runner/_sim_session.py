@@ -36,6 +36,7 @@ class SimSession:
         stage: Callable[[str], None] | None = None,
     ):  # fmt: skip
         from ..adapters.sim import GroundTruthFeatureSensor, NoisyTableHeight, SimWorld
+        from ..adapters.sim.camera_cloth import SimCameraClothSensor
 
         stage = stage if stage is not None else _no_stage
         self.robot = robot
@@ -66,11 +67,13 @@ class SimSession:
             table_height = NoisyTableHeight(
                 float(scene.table.height), scene.simulation.table_height_noise, rng
             )
+            self.cloth = SimCameraClothSensor.from_world(world, seed=self.seed)
             stage("measuring the arm's reach on the table (inverse kinematics)")
             self.task = build_task_context(
                 robot, scene, base=world.base, arm=world.arm, gripper=world.gripper,
-                features=self.sensor, clock=world.clock, control_period=self.period_s,
-                seed=self.seed, rng=rng, table_height_sensor=table_height,
+                features=self.sensor, cloth=self.cloth, clock=world.clock,
+                control_period=self.period_s, seed=self.seed, rng=rng,
+                table_height_sensor=table_height,
             )  # fmt: skip
         except BaseException:
             self.world.close()
@@ -162,6 +165,7 @@ class SimSession:
             self._record.close()
         if self._video is not None:
             self._video.close()
+        self.cloth.close()
         self.world.close()
 
 

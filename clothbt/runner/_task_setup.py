@@ -10,13 +10,21 @@ from ..adapters import KnownTableHeight
 from ..task import TaskContext, scene_targets
 
 if TYPE_CHECKING:
-    from ..adapters import Arm, Clock, FeatureSensor, Gripper, MobileBase, TableHeightSensor
+    from ..adapters import (
+        Arm,
+        Clock,
+        ClothSensor,
+        FeatureSensor,
+        Gripper,
+        MobileBase,
+        TableHeightSensor,
+    )
     from ..config import RobotConfig, SceneConfig
 
 
 def build_task_context(
     robot: RobotConfig, scene: SceneConfig, *, base: MobileBase, arm: Arm, gripper: Gripper,
-    features: FeatureSensor, clock: Clock, control_period: float, seed: int,
+    features: FeatureSensor, cloth: ClothSensor, clock: Clock, control_period: float, seed: int,
     targets: dict[int, np.ndarray] | None = None, rng: np.random.Generator | None = None,
     table_height_sensor: TableHeightSensor | None = None,
 ) -> TaskContext:  # fmt: skip
@@ -39,7 +47,7 @@ def build_task_context(
     start = (float(pose.position[0]), float(pose.position[1]), float(pose.yaw))
     height = float(scene.table.height)
     return TaskContext(
-        base=base, arm=arm, gripper=gripper, features=features,
+        base=base, arm=arm, gripper=gripper, features=features, cloth=cloth,
         table_height_sensor=table_height_sensor or KnownTableHeight(height), clock=clock,
         robot=robot, scene=scene,
         targets=targets if targets is not None else scene_targets(scene),

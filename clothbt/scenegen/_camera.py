@@ -13,7 +13,7 @@ from ._frames import Rectangle
 RESOLUTIONS = ((640, 480), (800, 600), (960, 720), (1280, 960))
 FOV_DEG = 60.0
 IMAGE_MARGIN = 0.04  # of the image size, kept free around the table top's image
-MARKER_PIXELS = 16.0  # a 6 cm marker spans at least this many pixels (large_cloth: 14.5)
+MARKER_PIXELS = 22.0  # a 6 cm marker spans this many pixels (at 16-19 px some are missed)
 MARKER_SIZE = 0.06  # m, the largest marker the texture draws
 
 

@@ -1,6 +1,6 @@
 """How far each shipped robot reaches into a table from a long side, as clothbt measures it.
 
-The nodes plan with `TaskContext.reach`: 95 % of `tabletop_reach` (clothbt.runner: closed-
+The nodes plan with `TaskContext.reach`: 95 % of `clothbt.control.tabletop_reach` (closed-
 loop IK on the robot's Pinocchio model, the tool pointing down 1 cm above the top), from
 the standing poses of `clothbt.control.standing_pose_for_grasp`: the base facing a side,
 its front `safe_distance` + 2 cm from the table. The tool then covers a band of the table
@@ -21,7 +21,7 @@ from clothbt.config import RobotConfig, load_robot
 
 ROBOTS_DIR = Path(__file__).resolve().parents[2] / "robots"
 SHIPPED_ROBOTS = ("a1_gluon", "husky_xarm6")
-REACH_FACTOR = 0.95  # TaskContext.reach = 0.95 * tabletop_reach (clothbt.runner)
+REACH_FACTOR = 0.95  # TaskContext.reach = 0.95 * tabletop_reach (clothbt.runner's set-up)
 STANDING_CLEARANCE = 0.02  # m beyond safe_distance: standing_pose_for_grasp's default
 
 
@@ -75,9 +75,7 @@ def robot_geometry(name: str) -> RobotGeometry:
 def planning_reach(name: str, table_height: float) -> float:
     """m, `TaskContext.reach` of robot `name` at a table `table_height` m high."""
     from clothbt.config import TableConfig
-    from clothbt.control import TableTop
-    from clothbt.control.ik import DifferentialIk, DifferentialIkSettings
-    from clothbt.runner._task_setup import tabletop_reach
+    from clothbt.control import DifferentialIk, DifferentialIkSettings, TableTop, tabletop_reach
 
     robot = shipped_robot(name)
     kinematics = _kinematics(name)
@@ -85,7 +83,7 @@ def planning_reach(name: str, table_height: float) -> float:
     ik = DifferentialIk(kinematics, table, DifferentialIkSettings(dt=1.0 / 30.0))
     # facing +y from 1.5 m away: the measurement depends on the height alone
     start = (0.0, -1.5, math.pi / 2)
-    return REACH_FACTOR * tabletop_reach(kinematics, ik, robot, start, table_height)
+    return REACH_FACTOR * tabletop_reach(kinematics, ik, robot.arm.home, start, table_height)
 
 
 def depth_reached(name: str, table_height: float, safe_distance: float) -> float:
@@ -114,10 +112,13 @@ def long_side_standing_pose(scene, point_xyz, robot_name: str) -> np.ndarray | N
 
     Solved in the table's frame, where a workspace spanning the table's length (plus the
     base's front) keeps the short sides' poses out."""
-    from clothbt.control import TableTop, UnreachableGoalError
-    from clothbt.control.mpc import BaseKeepOut
-    from clothbt.control.mpc.keep_out import Workspace
-    from clothbt.control.standing_pose import standing_pose_for_grasp
+    from clothbt.control import (
+        BaseKeepOut,
+        TableTop,
+        UnreachableGoalError,
+        Workspace,
+        standing_pose_for_grasp,
+    )
 
     table = TableTop.from_config(scene.table)
     local = table.points_in_table(np.asarray(point_xyz, float)[:2])

@@ -18,6 +18,7 @@ if TYPE_CHECKING:
     from ..adapters import (
         Arm,
         Clock,
+        ClothSensor,
         FeatureFrame,
         FeatureSensor,
         Gripper,
@@ -32,8 +33,9 @@ if TYPE_CHECKING:
 class TaskContext:
     """The robot, its sensors and the task's geometry, for one run.
 
-    base, arm, gripper, features, table_height_sensor, clock: the adapter Protocols (sim or
-      hardware). Read feature frames with `observe()`: it keeps `memory` up to date.
+    base, arm, gripper, features, table_height_sensor, cloth, clock: the adapter Protocols
+      (sim or hardware). Read feature frames with `observe()`: it keeps `memory` up to date.
+      `cloth.cloth()` is the cloth's perceived region on the table (`ClothObservation`).
     robot, scene: the validated configuration (`clothbt.config`).
     targets: feature id -> (2,) m, target xy in the world frame.
     table_height: m, height of the table top in the world frame (the scene's).
@@ -51,6 +53,7 @@ class TaskContext:
     gripper: Gripper
     features: FeatureSensor
     table_height_sensor: TableHeightSensor
+    cloth: ClothSensor
     clock: Clock
     robot: RobotConfig
     scene: SceneConfig

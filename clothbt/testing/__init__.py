@@ -1,9 +1,9 @@
 """Test support for clothbt adapters and nodes: simple fakes and a contract-test kit.
 
 Fakes (deterministic, integrate exactly on any clock, e.g. `clothbt.bt.ManualClock`):
-`FakeBase`, `FakeArm`, `FakeGripper`, `FakeFeatureSensor`, and `fake_task_context()`: a
-complete `clothbt.task.TaskContext` (a `FakeTaskContext`) of them with the real
-configuration and control models.
+`FakeBase`, `FakeArm`, `FakeGripper`, `FakeFeatureSensor`, `FakeClothSensor` (a polygon you
+set), and `fake_task_context()`: a complete `clothbt.task.TaskContext` (a `FakeTaskContext`)
+of them with the real configuration and control models.
 
 Contract kit: run it against your own adapter to check it honours its Protocol::
 
@@ -26,11 +26,13 @@ from ._contract import (
 from ._contract_arm import ArmContract, check_arm
 from ._contract_base import BaseLimits, MobileBaseContract, check_mobile_base
 from ._contract_clock import ClockContract, check_clock
+from ._contract_cloth import ClothSensorContract, check_cloth_sensor
 from ._contract_features import FeatureSensorContract, check_feature_sensor
 from ._contract_gripper import GripperContract, check_gripper
 from ._contract_table_height import TableHeightSensorContract, check_table_height_sensor
 from ._fake_arm import FakeArm
 from ._fake_base import FakeBase
+from ._fake_cloth import FakeClothSensor
 from ._fake_device import FakeDevice
 from ._fake_features import FakeFeatureSensor
 from ._fake_gripper import FakeGripper
@@ -42,10 +44,12 @@ __all__ = [
     "BaseLimits",
     "ClauseResult",
     "ClockContract",
+    "ClothSensorContract",
     "ContractReport",
     "ContractViolation",
     "FakeArm",
     "FakeBase",
+    "FakeClothSensor",
     "FakeDevice",
     "FakeFeatureSensor",
     "FakeGripper",
@@ -56,6 +60,7 @@ __all__ = [
     "TableHeightSensorContract",
     "check_arm",
     "check_clock",
+    "check_cloth_sensor",
     "check_feature_sensor",
     "check_gripper",
     "check_mobile_base",

@@ -22,6 +22,7 @@ from clothbt.task import TaskContext, scene_targets
 
 from ._fake_arm import FakeArm
 from ._fake_base import FakeBase
+from ._fake_cloth import FakeClothSensor
 from ._fake_features import FakeFeatureSensor
 from ._fake_gripper import FakeGripper
 
@@ -44,6 +45,7 @@ class FakeTaskContext(TaskContext):
     gripper: FakeGripper
     features: FakeFeatureSensor
     table_height_sensor: KnownTableHeight
+    cloth: FakeClothSensor
     clock: ManualClock
 
 
@@ -70,6 +72,7 @@ def fake_task_context(
     robot: a robot file or RobotConfig; default the shipped `robots/a1_gluon.yaml`. The fake
       arm has its joints, speed limits and home (it starts at home).
     base_pose: (x m, y m, yaw rad) the fake base starts at; default the scene's start pose.
+    The cloth sensor (a FakeClothSensor, `ctx.cloth`) sees the scene's cloth spread.
     Pass the context's clock to `create_tree(..., clock=ctx.clock, services=ctx)`.
     """
     from clothbt.config import SceneConfig, load_scene
@@ -94,12 +97,16 @@ def fake_task_context(
     limits = robot_config.base.max_velocity
     arm = robot_config.arm
     models = _control_models(robot_config, scene_config, pose)
+    spread = scene_config.cloth.pose
     return FakeTaskContext(
         base=FakeBase(clock, (limits.linear, limits.lateral, limits.angular), pose),
         arm=FakeArm(clock, arm.joints, arm.max_joint_velocity, arm.home),
         gripper=FakeGripper(clock, close_s=robot_config.gripper.close_duration),
         features=FakeFeatureSensor(clock, ids, xyz.reshape(len(ids), 3)),
         table_height_sensor=KnownTableHeight(height),
+        cloth=FakeClothSensor.rectangle(
+            clock, spread.position, scene_config.cloth.size, spread.yaw
+        ),
         clock=clock,
         robot=robot_config,
         scene=scene_config,

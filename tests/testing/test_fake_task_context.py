@@ -20,6 +20,7 @@ from clothbt.testing import (
     ArmContract,
     BaseLimits,
     ClockContract,
+    ClothSensorContract,
     FakeTaskContext,
     FeatureSensorContract,
     GripperContract,
@@ -59,6 +60,11 @@ def contract_for(kind: type, ctx: FakeTaskContext, name: str):
         ),
         adapters.TableHeightSensor: lambda: TableHeightSensorContract(
             value, expected_height=ctx.table_height
+        ),
+        adapters.ClothSensor: lambda: ClothSensorContract(
+            value,
+            table_corners_xy=ctx.table.corners_in_world(),
+            expected_area_m2=float(np.prod(ctx.scene.cloth.size)),
         ),
         adapters.Clock: lambda: ClockContract(value),
     }

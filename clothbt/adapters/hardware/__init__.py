@@ -15,6 +15,7 @@ from ._loader import HardwareAdapters, build_hardware_adapters, import_object
 from ._protocol_check import protocol_problems
 from ._watchdog import SafetyWatchdog
 from .camera import CameraError, OpenCVCameraFeatureSensor
+from .camera_cloth import NoClothSensor, OpenCVCameraClothSensor, hardware_cloth_sensor
 from .camera_config import CameraPose, HardwareCameraConfig, Intrinsics, load_camera_config
 
 __all__ = [
@@ -28,10 +29,13 @@ __all__ = [
     "HardwareConfigError",
     "HardwareError",
     "Intrinsics",
+    "NoClothSensor",
+    "OpenCVCameraClothSensor",
     "OpenCVCameraFeatureSensor",
     "SafetyWatchdog",
     "WatchdogTrippedError",
     "build_hardware_adapters",
+    "hardware_cloth_sensor",
     "import_object",
     "load_camera_config",
     "protocol_problems",

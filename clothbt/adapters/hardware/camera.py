@@ -129,6 +129,7 @@ class OpenCVCameraFeatureSensor:
         )
         self.exhausted = False
         self.last_image: np.ndarray | None = None
+        self.last_stamp: float | None = None  # s, the last image's time
 
     @classmethod
     def from_files(cls, camera_file: str | Path, scene: SceneConfig) -> OpenCVCameraFeatureSensor:
@@ -148,7 +149,7 @@ class OpenCVCameraFeatureSensor:
                 f"intrinsics are for {self.camera.width}x{self.camera.height}: set the "
                 f"camera's resolution or recalibrate"
             )
-        self.last_image = image
+        self.last_image, self.last_stamp = image, float(stamp)
         estimate = self.estimator.estimate(image, stamp)
         self._frame = FeatureFrame(estimate.ids, estimate.xyz, estimate.visible, estimate.timestamp)
         return self._frame

@@ -11,6 +11,7 @@ from __future__ import annotations
 from ._arm import SimArm
 from ._base import SimMobileBase
 from ._clock import SimClock
+from ._cloth_footprint import cloth_footprint
 from ._cloth_mesh import ClothGrid, default_cache_dir
 from ._errors import SimulationError
 from ._feature_sensor import GroundTruthFeatureSensor
@@ -32,5 +33,6 @@ __all__ = [
     "SimWorld",
     "SimulationError",
     "check_robot_urdfs",
+    "cloth_footprint",
     "default_cache_dir",
 ]

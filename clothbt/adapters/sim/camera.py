@@ -150,6 +150,11 @@ class TinyRendererCamera:
         if self.back_side.faces_away(positions, self.camera.position_in_world):
             self._turned_over = positions
 
+    def close(self) -> None:
+        """Release the back side's render-only client (also done when collected)."""
+        if self.back_side is not None:
+            self.back_side.close()
+
     def render(self) -> np.ndarray:
         """The full image."""
         self._look_for_turned_over_cloth()

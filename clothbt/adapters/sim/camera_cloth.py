@@ -7,7 +7,9 @@ the same code the hardware sensor runs on real frames. Rendering is the cost (th
 windows of the feature sensor are far smaller), so the cloth is perceived at its own rate,
 `rate_hz` (2 Hz by default), and only when asked: `cloth()` renders a new image when the
 last is older than one period and otherwise returns the last observation. `scale` renders
-and segments a smaller image (0.5: half the width and height, about a quarter the cost).
+and segments a smaller image (0.5: half the width and height, about a quarter the cost); by
+default images are at most `MAX_WIDTH` pixels wide (the outline stays within 2 cm: a
+pixel of a 640-pixel image of a 2.6 m table is 4.5 mm).
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ if TYPE_CHECKING:
     from ._world import SimWorld
 
 DEFAULT_RATE_HZ = 2.0
+MAX_WIDTH = 640  # px, the default image width (the feature camera's may be larger)
 
 
 def scene_camera(scene: SceneConfig, scale: float = 1.0) -> PinholeCamera:
@@ -60,11 +63,13 @@ class SimCameraClothSensor:
     @classmethod
     def from_world(
         cls, world: SimWorld, scene: SceneConfig | None = None, *,
-        rate_hz: float = DEFAULT_RATE_HZ, scale: float = 1.0, pixel_noise_std: float = 0.0,
-        seed: int | None = None,
+        rate_hz: float = DEFAULT_RATE_HZ, scale: float | None = None,
+        pixel_noise_std: float = 0.0, seed: int | None = None,
     ) -> SimCameraClothSensor:  # fmt: skip
         """The cloth sensor of `scene` (default: the world's) on `world`'s camera."""
         scene = world.scene_config if scene is None else scene
+        if scale is None:
+            scale = min(1.0, MAX_WIDTH / scene.camera.resolution[0])
         camera = scene_camera(scene, scale)
         renderer = TinyRendererCamera(
             world.client, camera, pixel_noise_std=pixel_noise_std,
@@ -76,6 +81,9 @@ class SimCameraClothSensor:
         plane = scene.table.height + scene.cloth.physics.collision_margin
         return cls(renderer, ClothSegmenter(renderer.image_camera, corners, plane), world.clock,
                    rate_hz)  # fmt: skip
+
+    def close(self) -> None:
+        self.renderer.close()
 
     def capture(self) -> np.ndarray:
         """Render the table's window now (the rest of the image is background grey)."""
