@@ -2,7 +2,8 @@
 # From either long side the arm reaches about 0.35 m into the table (a1_gluon; husky_xarm6
 # 0.29 m, as clothbt measures it: TaskContext.reach from standing_pose_for_grasp's poses),
 # so the two features on the cloth's middle line, 0.55 m from both long sides, are beyond
-# reach from both at the start: the robot has to grasp elsewhere and pull them in.
+# reach from both at the start: the robot has to grasp elsewhere and pull them in. So are
+# features 1 and 3, which the displacements move 10-12 cm further in (0.38-0.40 m deep).
 # Units: m, s, rad. World frame: z up, origin on the ground below the table centre.
 description: tablecloth (2.2 x 0.75 m) on a 1.15 m deep table; two features beyond reach from both long sides
 table: {size: [2.6, 1.15], height: 0.28, position: [0.0, 0.0], yaw: 0.0, friction: 1.0}

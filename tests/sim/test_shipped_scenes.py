@@ -36,7 +36,8 @@ def test_the_tablecloth_keeps_two_features_beyond_reach_from_both_long_sides(a1_
             int(feature_id) for feature_id, xyz in zip(world.feature_ids, start, strict=True)
             if all(long_side_standing_pose(scene, xyz, name) is None for name in SHIPPED_ROBOTS)
         ]  # fmt: skip
-        assert beyond == [5, 6]
+        # the middle line's two, and the corners the ends' displacements moved inwards
+        assert beyond == [1, 3, 5, 6]
         # the ends really were displaced, and every marker is in view
         assert np.linalg.norm(start[:, :2] - world.feature_targets_xy(), axis=1).max() > 0.08
         assert all(_visible(world).values())
