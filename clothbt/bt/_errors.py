@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
+from ..errors import ClothbtError
 from ._limits import capped
 
 
-class BehaviorTreeError(Exception):
+class BehaviorTreeError(ClothbtError):
     """Root of every error raised by `clothbt.bt`. Its text is capped in length
     (MAX_MESSAGE characters): a hostile file cannot make an error message huge."""
 
