@@ -82,10 +82,10 @@ class ClothSegmenter:
             raise PerceptionError("the table top is outside the camera's image")
         self.roi = (int(low[0]), int(low[1]), int(high[0]), int(high[1]))  # col0 row0 col1 row1
         shape = (self.roi[3] - self.roi[1], self.roi[2] - self.roi[0])
-        self._table = np.zeros(shape, np.uint8)
+        top_mask = np.zeros(shape, np.uint8)
         polygon = np.round((pixels - low) * 16).astype(np.int32)  # 4 bits of sub-pixel
-        cv2.fillPoly(self._table, [polygon], 255, lineType=cv2.LINE_8, shift=4)
-        self._table = cv2.erode(self._table, np.ones((3, 3), np.uint8))  # edge pixels mix
+        cv2.fillPoly(top_mask, [polygon], 255, lineType=cv2.LINE_8, shift=4)
+        self._table = np.asarray(cv2.erode(top_mask, np.ones((3, 3), np.uint8)))  # edges mix
         ring_px = max(2, round(ring_m * self._pixels_per_metre(pixels)))
         inner = cv2.erode(self._table, np.ones((2 * ring_px + 1,) * 2, np.uint8))
         ring = np.flatnonzero(((self._table > 0) & (inner == 0)).ravel())
@@ -124,7 +124,8 @@ class ClothSegmenter:
         lab = cv2.cvtColor(roi, cv2.COLOR_BGR2LAB)
         table = self.table_colour_lab(lab)
         scalar = (float(table[0]), float(table[1]), float(table[2]), 0.0)
-        lightness, a, b = cv2.split(cv2.absdiff(lab, scalar))
+        # a 4-tuple is OpenCV's Scalar (the stubs know only arrays)
+        lightness, a, b = cv2.split(cv2.absdiff(lab, scalar))  # type: ignore[call-overload]
         difference = cv2.max(cv2.max(cv2.multiply(lightness, 0.5), a), b)
         _, cloth = cv2.threshold(difference, self.min_difference, 255, cv2.THRESH_BINARY)
         cloth = cv2.bitwise_and(cloth, self._table)

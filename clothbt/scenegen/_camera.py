@@ -31,7 +31,9 @@ def place_camera(rng: np.random.Generator, table: Rectangle, table_height: float
     height = 0.6 * max(table.size[0] / aspect, table.size[1]) / tan_half
     while True:  # ends: the table's image shrinks as the camera rises
         position = np.array([*(table.centre + offset), table_height + height])
-        camera = PinholeCamera.from_fov(*RESOLUTIONS[0], FOV_DEG, position, look_at, up)
+        camera = PinholeCamera.from_fov(
+            *RESOLUTIONS[0], FOV_DEG, position.tolist(), look_at.tolist(), up.tolist()
+        )
         if sees_all(camera, corners):
             break
         height += 0.02

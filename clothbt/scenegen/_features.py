@@ -42,10 +42,10 @@ def place_features(
         xy = np.array([rng.uniform(low, high) * length, rng.uniform(-0.05, 0.05)])
         placed.append(PlacedFeature(xy, "interior"))
     for _ in range(count - len(placed)):
-        side = rng.choice([-1.0, 1.0])
-        inset = rng.uniform(*FEATURE_INSET)
-        x = rng.uniform(-0.3, 0.3) * length
-        placed.append(PlacedFeature(np.array([x, side * (width / 2 - inset)]), "edge"))
+        side = float(rng.choice([-1.0, 1.0]))
+        edge_inset = float(rng.uniform(*FEATURE_INSET))
+        x = float(rng.uniform(-0.3, 0.3)) * length
+        placed.append(PlacedFeature(np.array([x, side * (width / 2 - edge_inset)]), "edge"))
     points = np.array([f.xy for f in placed])
     gaps = np.linalg.norm(points[:, None] - points[None], axis=2) + np.eye(len(points)) * 1e9
     if gaps.min() < FEATURE_SPACING:

@@ -99,7 +99,7 @@ def _draw(rng: np.random.Generator, ranges: SceneRanges) -> dict | None:
     ):
         return None
     uvs = {i + 1: uv_of(f, cloth_size) for i, f in enumerate(features)}
-    if largest_marker_size(uvs, cloth_size) < 0.045:
+    if largest_marker_size(uvs, (float(cloth_size[0]), float(cloth_size[1]))) < 0.045:
         return None
     return _plain(_scene_dict(rng, ranges, table, height, cloth, grid, features, displacements))
 
@@ -126,12 +126,12 @@ def _displacements(
 ) -> list[Displacement] | None:  # fmt: skip
     """Slides and swings of whole ends first, then folded corners (of ends not moved)."""
     folds = int(rng.integers(ranges.folds[0], ranges.folds[1] + 1))
-    corner_features = [f for f in features if f.role == "corner"]
+    corners = [(f, f.corner) for f in features if f.corner is not None]
     # a second fold takes the other corner of the first one's end: the far end stays free
-    first = corner_features[int(rng.integers(0, 4))]
-    pair = [f for f in corner_features if f.corner[0] == first.corner[0] and f is not first]
+    first = corners[int(rng.integers(0, len(corners)))]
+    pair = [c for c in corners if c[1][0] == first[1][0] and c is not first]
     folded = [first, *pair][:folds]
-    free_ends = [e for e in (0, 1) if all(f.corner[0] != e for f in folded)]
+    free_ends = [e for e in (0, 1) if all(corner[0] != e for _, corner in folded)]
     moves = min(len(free_ends), int(rng.integers(ranges.slides_or_swings[0],
                                                  ranges.slides_or_swings[1] + 1)))  # fmt: skip
     result: list[Displacement] = []
@@ -142,13 +142,13 @@ def _displacements(
         result.append(make(rng, int(end), cloth.size, cloth.yaw, ranges.move_scale))
     others = np.array([f.xy for f in features])
     cell = cloth.size / (np.array(grid) - 1)
-    for feature in folded:
-        corner = (np.array(feature.corner, float) - 0.5) * cloth.size
+    for feature, corner_uv in folded:
+        corner = (np.array(corner_uv, float) - 0.5) * cloth.size
         offset = np.abs(feature.xy - corner)
         cells = fold_cells_covering(rng, offset, MARKER_HALF_EXTENT, cell, (grid[0], grid[1]))
         if cells is None:
             return None
-        made = fold(feature.corner, (cells * cell[0], cells * cell[1]), cloth.size, cloth.yaw)
+        made = fold(corner_uv, (cells * cell[0], cells * cell[1]), cloth.size, cloth.yaw)
         if not made.in_flap(marker_square(feature.xy)).all():
             return None
         # no other marker under the flap, nor where the flap comes to lie

@@ -40,7 +40,7 @@ class ClothSensorContract(Contract[ClothSensor]):
     """
 
     make_sensor: Callable[[], ClothSensor]
-    table_corners_xy: Sequence[Sequence[float]] | None = None
+    table_corners_xy: np.ndarray | Sequence[Sequence[float]] | None = None
     expected_area_m2: float | None = None
     area_tolerance: float = 0.15
     margin_m: float = 0.03
@@ -94,7 +94,9 @@ class ClothSensorContract(Contract[ClothSensor]):
         if len(outline) < 3:
             expect(area == 0.0, f"no outline but an area of {area} m^2")
 
-    def _clause_outline_is_counter_clockwise_and_encloses_the_area(self, sensor) -> None:
+    def _clause_outline_is_counter_clockwise_and_encloses_the_area(
+        self, sensor: ClothSensor
+    ) -> None:
         observation = self._seen(sensor)
         enclosed = _signed_area(np.asarray(observation.outline_xy, float))
         expect(
@@ -108,7 +110,7 @@ class ClothSensorContract(Contract[ClothSensor]):
             f"{enclosed:.4f} m^2 (holes are removed: they should agree)",
         )
 
-    def _clause_contains_and_sample_agree_with_the_outline(self, sensor) -> None:
+    def _clause_contains_and_sample_agree_with_the_outline(self, sensor: ClothSensor) -> None:
         observation = self._seen(sensor)
         spacing = math.sqrt(max(observation.area_m2, 1e-6)) / 20.0
         samples = observation.sample(spacing)

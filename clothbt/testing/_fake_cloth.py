@@ -60,9 +60,12 @@ class FakeClothSensor(FakeDevice):
         return ClothObservation(now, self._outline.copy(), abs(_signed_area(self._outline)))
 
 
-def rectangle_outline(centre_xy: Sequence[float], size: Sequence[float], yaw: float = 0.0):
+def rectangle_outline(
+    centre_xy: Sequence[float], size: Sequence[float], yaw: float = 0.0
+) -> np.ndarray:
     """(4, 2) m, counter-clockwise corners of a rectangle."""
     hx, hy = float(size[0]) / 2.0, float(size[1]) / 2.0
     local = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy]])
     c, s = np.cos(yaw), np.sin(yaw)
-    return local @ np.array([[c, -s], [s, c]]).T + np.asarray(centre_xy, dtype=float)
+    corners: np.ndarray = local @ np.array([[c, -s], [s, c]]).T + np.asarray(centre_xy, float)
+    return corners

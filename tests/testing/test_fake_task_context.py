@@ -26,7 +26,7 @@ from clothbt.testing import (
 
 TARGETS = {1: (0.3, 0.0), 2: (-0.3, 0.0), 3: (-0.3, -0.3), 4: (0.3, -0.3)}
 ROOT = Path(__file__).resolve().parents[2]
-CONTRACTED = ["base", "arm", "gripper", "features", "table_height_sensor", "clock"]
+CONTRACTED = ["base", "arm", "gripper", "features", "table_height_sensor", "cloth", "clock"]
 
 
 def field_types() -> dict[str, typing.Any]:
