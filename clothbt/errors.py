@@ -4,8 +4,8 @@ all, and none of Python's own (a bug stays a bug).
 Each layer has its own root below it: `clothbt.bt.BehaviorTreeError`,
 `clothbt.config.ConfigError`, `clothbt.control.ControlError`,
 `clothbt.adapters.AdapterError` (with the hardware and simulation errors),
-`clothbt.perception.PerceptionError`, `clothbt.task.TaskError`,
-`clothbt.runner.RunSetupError` and `clothbt.testing.ContractViolation`.
+`clothbt.perception.PerceptionError`, `clothbt.scenegen.SceneGenerationError`,
+`clothbt.task.TaskError`, `clothbt.runner.RunSetupError` and `clothbt.testing.ContractViolation`.
 
 This module imports nothing, so that every layer may import it: it is the one part of the
 project the behavior-tree engine imports (pyproject.toml's import contracts allow it).

@@ -16,6 +16,7 @@ import math
 import numpy as np
 
 from clothbt.config import SceneConfig
+from clothbt.errors import ClothbtError
 from clothbt.perception import largest_marker_size
 
 from ._camera import place_camera
@@ -47,7 +48,7 @@ ON_TABLE_MARGIN = 0.05  # m the predicted cloth keeps from the edges (the cloth 
 _STATS: dict[str, int] = {}
 
 
-class SceneGenerationError(RuntimeError):
+class SceneGenerationError(ClothbtError, RuntimeError):
     """No draw passed the checks (a bug in the ranges, not in the caller's input)."""
 
 
