@@ -6,12 +6,14 @@ from pathlib import Path
 
 import typer
 
-from ._common import PluginsOption, app, make_factory
+from ._common import PluginsOption, app, fail, make_factory
 
 
 @app.command()
 def validate(
-    trees: list[Path] = typer.Argument(..., help="Tree XML files to check."),
+    trees: list[Path] = typer.Argument(
+        ..., help="Tree XML files to check (BehaviorTree.CPP 4 format), e.g. trees/*.xml."
+    ),
     plugins: list[Path] = PluginsOption,
     tree_id: str = typer.Option(
         None, "--tree", help="Check as `run --tree ID` would (default: main_tree_to_execute)."
@@ -24,6 +26,10 @@ def validate(
     as file:line: what is wrong; the fix."""
     from ..bt import LoadLimits
 
+    for path in trees:
+        if path.is_dir():
+            raise fail(f"{path}: a folder; validate checks tree XML files, e.g. clothbt "
+                       f"validate {path}/*.xml")  # fmt: skip
     factory = make_factory(plugins)
     if allow_include_outside:
         factory.limits = LoadLimits(includes_outside_folder=True)
