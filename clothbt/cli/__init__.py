@@ -12,6 +12,7 @@ from . import plot as _plot  # noqa: F401
 from . import robots as _robots  # noqa: F401
 from . import run as _run
 from . import scenes as _scenes  # noqa: F401
+from . import scenes_random as _scenes_random  # noqa: F401
 from . import schema as _schema  # noqa: F401
 from . import validate as _validate  # noqa: F401
 from ._common import app, fail, make_factory
