@@ -83,6 +83,7 @@ def test_quiet_prints_the_result_only(tmp_path):
     assert lines == [lines[0], f"run folder: {tmp_path / 'r'}"] and lines[0].startswith("SUCCESS")
 
 
+@pytest.mark.slow  # several seconds: two runs in fresh interpreters
 def test_default_and_verbose_output_show_the_start_up_steps(tmp_path):
     args = ["run", HELLO, "--backend", "none", "--clock", "sim", "--out", str(tmp_path / "r")]
     normal = runner.invoke(app, args)

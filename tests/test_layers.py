@@ -38,6 +38,7 @@ def test_every_layer_contract_is_kept():
         assert f"{name} KEPT" in result.stdout
 
 
+@pytest.mark.slow  # several seconds: import-linter over a broken copy of the package
 def test_a_broken_layer_is_reported(tmp_path):
     """The same contracts on a copy of the package in which config imports PyBullet and a
     node imports the simulation: both contracts break, naming the import."""

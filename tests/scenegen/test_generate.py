@@ -114,6 +114,7 @@ def test_the_long_side_pose_check_agrees_with_the_measured_depth():
         assert long_side_standing_pose(scene, beyond, name) is None
 
 
+@pytest.mark.slow  # several seconds: reach checks on many generated scenes
 def test_hard_scenes_fold_corners_and_keep_middle_features_beyond_reach(tmp_path):
     for seed in SEEDS:
         scene = _load(tmp_path, seed, "hard")

@@ -179,6 +179,7 @@ class PerceiveTableHeight(TaskNode, SyncActionNode):
 """
 
 
+@pytest.mark.slow  # several seconds: a whole simulated run
 def test_the_simulated_table_height_is_perceived_with_the_scenes_noise(tmp_path, small_scene):
     """A sim run perceives the table top with the scene's `simulation.table_height_noise`
     (default 8 mm std), drawn from the run's seeded generator."""
