@@ -1,8 +1,9 @@
-"""The cloth region as perceived from above: what a cloth sensor reports (INTERFACES 3)."""
+"""The cloth itself, as a sensor perceives it: its region on the table plane."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Protocol, runtime_checkable
 
 import numpy as np
@@ -10,37 +11,62 @@ import numpy as np
 
 @dataclass(frozen=True)
 class ClothObservation:
-    """The perceived cloth at `timestamp` (s, clock time of the image).
+    """One perception of the cloth lying on the table.
 
-    outline_xy: (n, 2) m, world frame, on the table plane: the outer boundary of the largest
-      cloth region, a closed polygon (last vertex joins the first), counter-clockwise.
-    area_m2: m^2, area of the perceived region (holes removed).
+    timestamp: s, clock time of the image.
+    outline_xy: (n, 2) m, world frame, on the table plane: the outer boundary of the
+        largest cloth region, a closed polygon (the last vertex joins the first),
+        counter-clockwise seen from above; (0, 2) when no cloth is seen.
+    area_m2: area of the perceived region, holes removed (what the outline encloses).
+
+    A fold shows here: the region is smaller than the spread cloth by the folded part,
+    and the outline misses the folded corner (see `clothbt.perception.missing_from`).
     """
 
     timestamp: float
     outline_xy: np.ndarray
     area_m2: float
 
+    def __post_init__(self) -> None:
+        outline = np.asarray(self.outline_xy, dtype=float).reshape(-1, 2)
+        object.__setattr__(self, "outline_xy", outline)
+
+    @cached_property
+    def _edges(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.outline_xy, np.roll(self.outline_xy, -1, axis=0)
+
+    @classmethod
+    def nothing(cls, timestamp: float) -> ClothObservation:
+        """No cloth in view."""
+        return cls(float(timestamp), np.zeros((0, 2)), 0.0)
+
+    @property
+    def seen(self) -> bool:
+        return len(self.outline_xy) >= 3
+
     def contains(self, points_xy: np.ndarray) -> np.ndarray:
-        """(m,) bool: which points (m, 2) lie inside the outline (even-odd rule)."""
-        p = self.outline_xy
-        q = np.asarray(points_xy, dtype=float).reshape(-1, 2)
-        a, b = p, np.roll(p, -1, axis=0)
-        qy = q[:, 1:2]
-        straddles = (a[:, 1] > qy) != (b[:, 1] > qy)
-        dy = np.where(b[:, 1] == a[:, 1], 1.0, b[:, 1] - a[:, 1])
-        x_cross = a[:, 0] + (qy - a[:, 1]) * (b[:, 0] - a[:, 0]) / dy
-        return np.count_nonzero(straddles & (q[:, 0:1] < x_cross), axis=1) % 2 == 1
+        """(m,) bool: which world xy points (m, 2) lie inside the outline (even-odd rule)."""
+        points = np.asarray(points_xy, dtype=float).reshape(-1, 2)
+        if not self.seen:
+            return np.zeros(len(points), dtype=bool)
+        a, b = self._edges
+        px, py = points[:, 0:1], points[:, 1:2]  # (m, 1) against (n,) edges
+        straddles = (a[:, 1] > py) != (b[:, 1] > py)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            crossing_x = a[:, 0] + (py - a[:, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
+        crossings = np.count_nonzero(straddles & (px < crossing_x), axis=1)
+        return crossings % 2 == 1
 
     def sample(self, spacing_m: float) -> np.ndarray:
-        """(m, 2) m: points of a square grid of `spacing_m` (aligned to multiples of it)
-        inside the outline."""
-        if not spacing_m > 0.0:
-            raise ValueError(f"spacing must be > 0 m, got {spacing_m}")
-        low = np.floor(self.outline_xy.min(axis=0) / spacing_m) * spacing_m
-        high = self.outline_xy.max(axis=0)
-        xs = np.arange(low[0], high[0] + spacing_m, spacing_m)
-        ys = np.arange(low[1], high[1] + spacing_m, spacing_m)
+        """(m, 2) world xy points inside the outline on a square grid `spacing_m` apart,
+        aligned with the world axes (row by row, x fastest)."""
+        if spacing_m <= 0.0:
+            raise ValueError(f"spacing_m must be > 0 (got {spacing_m})")
+        if not self.seen:
+            return np.zeros((0, 2))
+        low, high = self.outline_xy.min(axis=0), self.outline_xy.max(axis=0)
+        xs = np.arange(low[0] + 0.5 * spacing_m, high[0], spacing_m)
+        ys = np.arange(low[1] + 0.5 * spacing_m, high[1], spacing_m)
         grid = np.stack(np.meshgrid(xs, ys), axis=-1).reshape(-1, 2)
         return grid[self.contains(grid)]
 

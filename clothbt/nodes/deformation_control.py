@@ -239,7 +239,8 @@ class DeformationControl(TaskNode, StatefulActionNode):
         task = self.task
         drop = float(task.arm_base_position()[2]) - task.table_height
         reach = float(np.sqrt(max(task.reach**2 - drop**2, 0.0)))
-        return reach - self.get_input("reach_margin")
+        margin: float = self.get_input("reach_margin")
+        return reach - margin
 
     def _within_reach(self, u: np.ndarray, tcp: np.ndarray) -> tuple[np.ndarray, bool]:
         """The command without its components out of the reach disc or off the table top
@@ -248,7 +249,9 @@ class DeformationControl(TaskNode, StatefulActionNode):
         before = float(np.linalg.norm(u))
         offset = tcp[:2] - self._arm_base_xy
         distance = float(np.linalg.norm(offset))
-        if distance >= self._reach_xy and distance > 1e-9:
+        reach_xy = self._reach_xy
+        assert reach_xy is not None  # only called with reach_limit
+        if distance >= reach_xy and distance > 1e-9:
             outward = offset / distance
             u -= max(float(u @ outward), 0.0) * outward
         table = self.task.table

@@ -187,7 +187,8 @@ def choose_unfold(
             memory.unfold_passes.pop(fid, None)
     rest = feature_rest_xy(task, ids)
     features = np.where(visible[:, None], state.feature_xy, 0.0)
-    fold = find_fold(ids, visible, features, rest, tuple(task.scene.cloth.size),
+    width, depth = task.scene.cloth.size
+    fold = find_fold(ids, visible, features, rest, (float(width), float(depth)),
                      cloth.outline_xy, cloth.area_m2)  # fmt: skip
     if fold is None:
         return None

@@ -10,6 +10,7 @@ from ._contract import Contract, ContractReport, ContractViolation
 from ._contract_arm import ArmContract
 from ._contract_base import BaseLimits, MobileBaseContract
 from ._contract_clock import ClockContract
+from ._contract_cloth import ClothSensorContract
 from ._contract_features import FeatureSensorContract
 from ._contract_gripper import GripperContract
 from ._contract_table_height import TableHeightSensorContract
@@ -17,8 +18,8 @@ from ._contract_table_height import TableHeightSensorContract
 
 def task_context_contracts(task: TaskContext) -> dict[str, Contract[Any]]:
     """Field name -> the contract of that adapter of `task` (base, arm, gripper, features,
-    table_height_sensor, clock), with the limits of its robot file and the scene's feature
-    ids and table height. A new adapter field of TaskContext gets its contract here."""
+    table_height_sensor, cloth, clock), with the limits of its robot file, the scene's feature
+    ids, table and cloth. A new adapter field of TaskContext gets its contract here."""
     robot, clock = task.robot, task.clock
     return {
         "base": MobileBaseContract(
@@ -31,6 +32,9 @@ def task_context_contracts(task: TaskContext) -> dict[str, Contract[Any]]:
         ),
         "table_height_sensor": TableHeightSensorContract(
             lambda: task.table_height_sensor, expected_height=task.table_height
+        ),
+        "cloth": ClothSensorContract(
+            lambda: task.cloth, table_corners_xy=task.table.corners_in_world()
         ),
         "clock": ClockContract(lambda: task.clock),
     }

@@ -119,5 +119,5 @@ def distinct_positions(
             if np.hypot(pose[0] - other[0], pose[1] - other[1]) <= distance and turn <= angle:
                 break
         else:
-            kept.append(tuple(pose))
+            kept.append((pose[0], pose[1], pose[2]))
     return len(kept)

@@ -254,14 +254,14 @@ def plan_grasp(
         )
         best = (float(score[q, u]), plan)
     if best is None:
-        lagging = {
+        off = {
             int(state.feature_ids[i]): round(float(errors[i]), 3)
             for i in np.flatnonzero(known)
             if errors[i] > aim
         }  # fmt: skip
         return GraspDecision(
             None,
-            f"no reachable grasp is predicted to bring the lagging features {lagging} (m off) "
+            f"no reachable grasp is predicted to bring the lagging features {off} (m off) "
             "closer to their targets",
         )
     return GraspDecision(best[1])
