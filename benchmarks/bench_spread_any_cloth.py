@@ -69,10 +69,20 @@ def succeeded(summary: dict) -> bool:
     return worst <= tolerance and coverage >= COVERAGE
 
 
+def wilson(successes: int, runs: int, z: float = 1.96) -> tuple[float, float]:
+    """95 % Wilson score interval of a success rate."""
+    if runs == 0:
+        return 0.0, 1.0
+    p = successes / runs
+    centre = (p + z * z / (2 * runs)) / (1 + z * z / runs)
+    half = z * np.sqrt(p * (1 - p) / runs + z * z / (4 * runs * runs)) / (1 + z * z / runs)
+    return float(centre - half), float(centre + half)
+
+
 def report(out: Path) -> None:
-    print("| difficulty | robot | runs | success (GT) | tree SUCCESS | sim time median / p90 (s) "
-          "| grasps per run | distinct stops per run |")  # fmt: skip
-    print("|---|---|---:|---:|---:|---:|---:|---:|")
+    print("| difficulty | robot | runs | success (GT) | 95 % Wilson | tree SUCCESS "
+          "| sim time median / p90 (s) | grasps per run | distinct stops per run |")  # fmt: skip
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|")
     failures: dict[tuple[str, str], Counter] = {}
     for difficulty in DIFFICULTIES:
         records = []
@@ -92,8 +102,10 @@ def report(out: Path) -> None:
             grasps = [s.get("grasp_attempts") or 0 for _, s in mine]
             stops = [s.get("distinct_standing_positions") or 0 for _, s in mine]
             name = Path(robot).stem
+            low, high = wilson(sum(ok), len(mine))
             print(f"| {difficulty} | {name} | {len(mine)} | {sum(ok)}/{len(mine)} "
-                  f"({100 * np.mean(ok):.0f} %) | {sum(tree_ok)}/{len(mine)} | "
+                  f"({100 * np.mean(ok):.0f} %) | {100 * low:.0f}-{100 * high:.0f} % | "
+                  f"{sum(tree_ok)}/{len(mine)} | "
                   f"{np.nanmedian(times):.0f} / {np.nanpercentile(times, 90):.0f} | "
                   f"{np.mean(grasps):.1f} | {np.mean(stops):.1f} |")  # fmt: skip
             failures[(difficulty, name)] = Counter(
