@@ -36,3 +36,15 @@ def test_a_cloth_beyond_any_reach_ends_in_failure_with_its_reason(run, tmp_path)
     folder = tmp_path / "run"
     for name in ("summary.json", "transitions.jsonl", "time_series.csv", "tree.xml"):
         assert (folder / name).is_file(), name
+
+
+def test_a_folded_corner_is_laid_back_and_then_the_cloth_spread(run):
+    summary = run("spread_any_cloth.xml", "small_folded_corner.yaml")
+    messages = [m for _, m in summary["events"]]
+    unfold = next(i for i, m in enumerate(messages) if m.startswith("unfold: feature 4"))
+    spread = [i for i, m in enumerate(messages) if m.startswith("grasp the cloth")
+              or m.startswith("grasp feature")]  # fmt: skip
+    assert all(i > unfold for i in spread)  # the fold first, then deformation control
+    assert summary["status"] == "SUCCESS", (summary["error"], messages)
+    assert summary["max_feature_error_m"] <= 0.03
+    assert summary["coverage"] >= 0.95
