@@ -8,8 +8,6 @@ import numpy as np
 
 from clothbt.adapters._protocols import FeatureFrame
 
-from ._grasp import turned_over_vertices
-
 if TYPE_CHECKING:
     from ._world import SimWorld
 
@@ -47,7 +45,7 @@ class GroundTruthFeatureSensor:
         self._period = None if rate_hz is None else 1.0 / rate_hz
         self._rng = np.random.default_rng(world.seed if seed is None else seed)
         self._last: FeatureFrame | None = None
-        self._feature_vertices: np.ndarray | None = None
+        self._feature_cells: list[tuple[np.ndarray, float, float]] | None = None
 
     def features(self) -> FeatureFrame:
         now = self._world.time
@@ -70,16 +68,23 @@ class GroundTruthFeatureSensor:
         return self._last
 
     def _face_down(self) -> np.ndarray:
-        """(k,) bool: features whose nearest cloth vertex lies on a turned-over part."""
-        if self._feature_vertices is None:
+        """(k,) bool: features whose marker faces down: the normal of the cloth's bilinear
+        patch at the feature (the grid cell around its uv) points below the horizon, as on a
+        folded-over corner. A single vertex flipped by a wrinkle beside it does not turn the
+        patch (the camera still sees such a marker)."""
+        if self._feature_cells is None:
             grid = self._world.cloth_grid
-            scene = self._world.scene_config
-            nearest = []
-            for feature in scene.features:
+            cells = []
+            for feature in self._world.scene_config.features:
                 vertices, weights = grid.bilinear(feature.uv)
-                nearest.append(int(vertices[int(np.argmax(weights))]))
-            self._feature_vertices = np.array(nearest, dtype=int)
-        turned = turned_over_vertices(
-            self._world.cloth_vertices(), self._world.cloth_grid.triangles
-        )
-        return turned[self._feature_vertices]
+                # (tx, ty) inside the cell from its weights: w1 + w3 = tx, w2 + w3 = ty
+                cells.append((vertices, weights[1] + weights[3], weights[2] + weights[3]))
+            self._feature_cells = cells
+        positions = self._world.cloth_vertices()
+        down = np.zeros(len(self._feature_cells), dtype=bool)
+        for row, (vertices, tx, ty) in enumerate(self._feature_cells):
+            p00, p10, p01, p11 = positions[vertices]
+            along_u = (1.0 - ty) * (p10 - p00) + ty * (p11 - p01)
+            along_v = (1.0 - tx) * (p01 - p00) + tx * (p11 - p10)
+            down[row] = along_u[0] * along_v[1] - along_u[1] * along_v[0] < 0.0
+        return down
