@@ -28,11 +28,12 @@ _MISSING = object()
 class Entry:
     __slots__ = ("sequence_id", "type", "typed_by", "value")
 
-    def __init__(self, type_: Any = None, value: Any = _MISSING, typed_by: str = ""):
+    def __init__(self, type_: Any = None, value: Any = _MISSING, typed_by: object = ""):
         self.type = type_
         self.value = value
         self.sequence_id = 0 if value is _MISSING else 1
-        # What gave the entry its type (for load errors): "port 'x' of node 'N' (line 3)".
+        # What gave the entry its type (for load errors): "port 'x' of node 'N' (line 3)",
+        # or an object that says it when str() is called (the loader finds lines lazily).
         self.typed_by = typed_by
 
     @property
@@ -86,7 +87,7 @@ class Blackboard:
                 self._storage[key] = entry
         return entry
 
-    def create_entry(self, key: str, type_: Any = None, typed_by: str = "") -> Entry:
+    def create_entry(self, key: str, type_: Any = None, typed_by: object = "") -> Entry:
         """The entry for `key`, created where remapping says it lives; typed if `type_`.
 
         `typed_by` says what types it ("port 'x' of node 'N' (line 3)"), for the message
@@ -115,7 +116,7 @@ class Blackboard:
                 raise BlackboardError(_conflict(key, entry, type_, typed_by))
         return entry
 
-    def set_local(self, key: str, value: Any, type_: Any = None, typed_by: str = "") -> None:
+    def set_local(self, key: str, value: Any, type_: Any = None, typed_by: object = "") -> None:
         """Store `value` in this blackboard's own storage, never remapped (SubTree literals:
         BT.CPP: "this must not be autoremapped")."""
         self._storage[key] = Entry(type_, value, typed_by)
@@ -198,7 +199,7 @@ class Blackboard:
         return f"Blackboard({dict(self.items())!r})"
 
 
-def _conflict(key: str, entry: Entry, type_: Any, typed_by: str) -> str:
+def _conflict(key: str, entry: Entry, type_: Any, typed_by: object) -> str:
     first = f" by {entry.typed_by}" if entry.typed_by else ""
     later = f" {typed_by}" if typed_by else " a port"
     message = (

@@ -11,13 +11,14 @@ import difflib
 import enum
 import typing
 from collections.abc import Callable, Iterable, Mapping
-from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 from ._blackboard import Blackboard
 from ._config import (
     CONDITION_ATTRIBUTES,
     EXPLICIT_TAGS,
+    NO_INPUTS,
+    NO_OUTPUTS,
     Conditions,
     InputBinding,
     NodeConfig,
@@ -33,12 +34,14 @@ from ._convert import (
 from ._errors import BehaviorTreeError, ScriptSyntaxError, TreeLoadError
 from ._limits import shown
 from ._manifest import NodeManifest
-from ._node import ControlNode
+from ._plain_nodes import build_descendants, plain_entries
 from ._ports import PortDirection, PortInfo, blackboard_pointer
 from ._status import NodeType
-from ._xml import MAX_DEPTH, XmlElement
+from ._xml import MAX_DEPTH, XmlDocument
 
 if TYPE_CHECKING:
+    from xml.etree.ElementTree import Element
+
     from ._node import TreeNode
 
 IGNORED_ATTRIBUTES = frozenset({"ID", "name", "_uid", "_fullpath", "_description"})
@@ -60,16 +63,21 @@ def close_matches(word: str, candidates: Iterable[str]) -> str:
 
 
 class TreeDefinition:
-    """A registered <BehaviorTree>. `simple` when its document calls no SubTree and is too
-    small to exceed the node limit: then `measure` has nothing to count."""
+    """A registered <BehaviorTree>: its `element` in its `document`. `simple` when its
+    document calls no SubTree and is too small to exceed the node limit: then `measure`
+    has nothing to count."""
 
-    __slots__ = ("element", "file", "id", "simple")
+    __slots__ = ("document", "element", "id", "simple")
 
-    def __init__(self, tree_id: str, element: XmlElement, file: str | None, simple: bool = False):
+    def __init__(self, tree_id: str, element: Element, document: XmlDocument, simple: bool = False):
         self.id = tree_id
         self.element = element
-        self.file = file
+        self.document = document
         self.simple = simple
+
+    @property
+    def file(self) -> str | None:
+        return self.document.file
 
 
 class TreeBuilder:
@@ -88,8 +96,11 @@ class TreeBuilder:
         context: TreeContext,
         parse_script: Callable[[str], Any],
         problems: list[TreeLoadError] | None = None,
+        plain: Mapping[str, tuple] | None = None,
     ):
         self.manifests = manifests
+        # plain_entry() of the manifests that have one, by ID (the factory keeps it)
+        self.plain = plain if plain is not None else plain_entries(manifests)
         self.trees = trees
         self.subtree_models = subtree_models
         self.context = context
@@ -97,9 +108,13 @@ class TreeBuilder:
         self.problems = problems
         self.nodes: list[TreeNode] = []
         self._uid = 0
-        self._plain_manifests: dict[str, tuple] | None = None
 
-    def _report(self, message: str, file: str | None, line: int | None) -> None:
+    def _report(self, message: str, doc: XmlDocument | None, element: Element | None) -> None:
+        """A problem at `element` of `doc` (its line is looked up only now)."""
+        file = line = None
+        if doc is not None:
+            file = doc.file
+            line = doc.line(element) if element is not None else None
         error = TreeLoadError(message, file=file, line=line)
         if self.problems is None:
             raise error
@@ -114,19 +129,19 @@ class TreeBuilder:
         if definition is not None and definition.simple and limits.max_depth >= MAX_DEPTH:
             return True  # no SubTree to expand, fewer elements than max_nodes, XML depth-bound
         size, depth, chain = expanded_size(self.trees, tree_id)
-        file, line = (definition.file, definition.element.line) if definition else (None, None)
+        doc, element = (definition.document, definition.element) if definition else (None, None)
         if size > limits.max_nodes:
             self._report(
                 f"BehaviorTree '{tree_id}' would have {size:,} nodes with its SubTrees expanded, "
                 f"more than the limit of {limits.max_nodes:,} (LoadLimits.max_nodes); call "
-                "fewer SubTrees (each call copies the whole SubTree)", file, line,
+                "fewer SubTrees (each call copies the whole SubTree)", doc, element,
             )  # fmt: skip
             return False
         if depth > limits.max_depth:
             self._report(
                 f"BehaviorTree '{tree_id}' nests nodes {depth} deep with its SubTrees expanded "
                 f"(SubTree chain {_chain_text(chain)}), more than the limit of "
-                f"{limits.max_depth} (LoadLimits.max_depth); flatten the chain", file, line,
+                f"{limits.max_depth} (LoadLimits.max_depth); flatten the chain", doc, element,
             )  # fmt: skip
             return False
         return True
@@ -137,38 +152,37 @@ class TreeBuilder:
 
     def _build_tree(
         self, tree_id: str, blackboard: Blackboard, parent: NodeConfig | str,
-        stack: tuple[str, ...], file: str | None, line: int | None,
+        stack: tuple[str, ...], doc: XmlDocument | None, at: Element | None,
     ) -> TreeNode | None:  # fmt: skip
+        """The tree `tree_id`, called from the element `at` of `doc` (None: the root)."""
         definition = self.trees.get(tree_id)
         if definition is None:
             known = ", ".join(sorted(self.trees)) or "none"
             self._report(
                 f"BehaviorTree '{tree_id}' is not defined (known trees: {known})"
                 + (close_matches(tree_id, self.trees) or "; define it or include its file"),
-                file, line,
+                doc, at,
             )  # fmt: skip
             return None
         if tree_id in stack:
             cycle = " -> ".join((*stack, tree_id))
-            self._report(f"recursive SubTree: {cycle}; a tree may not call itself", file, line)
+            self._report(f"recursive SubTree: {cycle}; a tree may not call itself", doc, at)
             return None
         element = definition.element
-        if len(element.children) != 1:
+        document = definition.document
+        if len(element) != 1:
             self._report(
                 f"<BehaviorTree ID='{tree_id}'> must have exactly one child, found "
-                f"{len(element.children)}; wrap the children in a <Sequence>",
-                definition.file, element.line,
+                f"{len(element)}; wrap the children in a <Sequence>", document, element,
             )  # fmt: skip
-            self._detached(element.children, blackboard, parent, (*stack, tree_id), definition.file)
+            self._detached(element, blackboard, parent, (*stack, tree_id), document)
             return None
-        return self._build_node(
-            element.children[0], blackboard, parent, None, (*stack, tree_id), definition.file
-        )
+        return self._build_node(element[0], blackboard, parent, None, (*stack, tree_id), document)
 
     # -- nodes -------------------------------------------------------------------------
     def _build_node(
-        self, element: XmlElement, blackboard: Blackboard, parent: NodeConfig | str,
-        index: int | None, stack: tuple[str, ...], file: str | None,
+        self, element: Element, blackboard: Blackboard, parent: NodeConfig | str,
+        index: int | None, stack: tuple[str, ...], doc: XmlDocument | None,
     ) -> TreeNode | None:  # fmt: skip
         """The node of `element`, child number `index` of `parent` (None: a tree's root)."""
         tag = element.tag
@@ -179,111 +193,66 @@ class TreeBuilder:
         elif tag not in EXPLICIT_TAGS:
             manifest = self.manifests.get(tag)
         if manifest is None:
-            manifest, node_id = self._explicit_manifest(element, file)
+            manifest, node_id = self._explicit_manifest(element, doc)
             if manifest is None:
-                self._detached(element.children, blackboard, parent, stack, file)
+                self._detached(element, blackboard, parent, stack, doc)
                 return None
         attributes = element.attrib
         if tag == "SubTree":
             node_id = attributes.get("ID") or ""
         name = attributes.get("name", node_id) if attributes else node_id
         where = (parent, index, name, element)
-        children = element.children
         low, high = manifest.children_range
-        count = len(children)
+        count = len(element)
         children_ok = low <= count and (high is None or count <= high)
         if not children_ok:
-            self._report_children(manifest, node_id, element, file)
+            self._report_children(manifest, node_id, element, doc)
         node = None
         try:
             if manifest.type is _SUBTREE:
-                return self._build_subtree(node_id, name, where, element, blackboard, stack, file)
+                return self._build_subtree(node_id, name, where, element, blackboard, stack, doc)
             if attributes or manifest.ports:
-                config = self._config(manifest, name, where, element, blackboard, file, ())
+                config = self._config(manifest, name, where, element, blackboard, doc, ())
             else:  # the common node: nothing to bind
                 self._uid += 1
-                config = NodeConfig(blackboard, manifest, self.context, None, self._uid, file,
-                                    element.line, _NO_INPUTS, _NO_OUTPUTS, parent, index, name,
+                config = NodeConfig(blackboard, manifest, self.context, None, self._uid, doc,
+                                    NO_INPUTS, NO_OUTPUTS, parent, index, name,
                                     element)  # fmt: skip
             node = manifest.builder(name, config)
         except TreeLoadError:
             raise
         except BehaviorTreeError as exc:
-            self._report(f"node '{name}' ({node_id}): {exc}", file, element.line)
+            self._report(f"node '{name}' ({node_id}): {exc}", doc, element)
         except Exception as exc:  # a node class whose constructor fails
             self._report(
                 f"node '{name}' ({node_id}): creating it raised {type(exc).__name__}: {exc}; "
-                "fix the node class or its ports", file, element.line,
+                "fix the node class or its ports", doc, element,
             )  # fmt: skip
         if node is None or not children_ok:
-            self._detached(children, blackboard, parent, stack, file)
+            self._detached(element, blackboard, parent, stack, doc)
             return None
         self.nodes.append(node)
-        if children:
-            self._add_children(node, blackboard, stack, file)
+        if count:
+            self._add_children(node, blackboard, stack, doc)
         return node
 
     def _add_children(
-        self, node: TreeNode, blackboard: Blackboard, stack: tuple[str, ...], file: str | None
-    ) -> None:
-        """Build the descendants of `node`, depth first (the nodes list in preorder, as
-        BT.CPP creates them). A plain element (a compact tag of a node without ports, no
-        attributes, a valid child count) is built here in a loop; any other goes through
-        `_build_node`, which checks and reports everything."""
-        plain = self._plain_manifests
-        if plain is None:
-            plain = self._plain_manifests = {
-                m.id: (m, m.builder, *m.children_range) for m in self.manifests.values()
-                if not m.ports and m.type is not _SUBTREE and m.builder is not None
-            }  # fmt: skip
-        context = self.context
-        append_node = self.nodes.append
-        build = self._build_node
-        pending = [(node.config, _adder(node), enumerate(node.config.element.children))]
-        while pending:
-            parent_config, add, children = pending[-1]
-            for index, element in children:
-                known = plain.get(element.tag)
-                grandchildren = element.children
-                if known is not None and not element.attrib:
-                    manifest, builder, low, high = known
-                    count = len(grandchildren)
-                    if low <= count and (high is None or count <= high):
-                        self._uid += 1
-                        name = element.tag
-                        config = NodeConfig(blackboard, manifest, context, None, self._uid,
-                                            file, element.line, _NO_INPUTS, _NO_OUTPUTS,
-                                            parent_config, index, name, element)  # fmt: skip
-                        try:
-                            child = builder(name, config)
-                        except Exception:  # reported by _build_node, which tries again
-                            child = build(element, blackboard, parent_config, index, stack, file)
-                            if child is not None:
-                                add(child)
-                            continue
-                        append_node(child)
-                        add(child)
-                        if grandchildren:  # depth first: this child's children next
-                            pending.append((config, _adder(child), enumerate(grandchildren)))
-                            break
-                        continue
-                child = build(element, blackboard, parent_config, index, stack, file)
-                if child is not None:
-                    add(child)
-            else:
-                pending.pop()
+        self, node: TreeNode, blackboard: Blackboard, stack: tuple[str, ...],
+        doc: XmlDocument | None,
+    ) -> None:  # fmt: skip
+        build_descendants(self, node, blackboard, stack, doc)
 
     def _explicit_manifest(
-        self, element: XmlElement, file: str | None
+        self, element: Element, doc: XmlDocument | None
     ) -> tuple[NodeManifest | None, str]:
         """The manifest of `<Action ID="X">`-style elements and of unknown tags."""
         tag = element.tag
         node_id = tag
         if tag in EXPLICIT_TAGS:
-            node_id = element.attrib.get("ID") or ""
+            node_id = element.get("ID") or ""
             if not node_id:
                 self._report(f'<{tag}> needs an ID attribute; write <{tag} ID="NodeName">',
-                             file, element.line)  # fmt: skip
+                             doc, element)  # fmt: skip
                 return None, node_id
         manifest = self.manifests.get(node_id)
         if manifest is None:
@@ -291,25 +260,25 @@ class TreeBuilder:
                 f"node '{node_id}' is not registered"
                 + (close_matches(node_id, self.manifests)
                    or "; check its spelling, or load the plugin that defines it (--plugins DIR)"),
-                file, element.line,
+                doc, element,
             )  # fmt: skip
         return manifest, node_id
 
     def _detached(
-        self, children: list[XmlElement], blackboard: Blackboard, parent: NodeConfig | str,
-        stack: tuple[str, ...], file: str | None,
+        self, children: Iterable[Element], blackboard: Blackboard, parent: NodeConfig | str,
+        stack: tuple[str, ...], doc: XmlDocument | None,
     ) -> None:  # fmt: skip
         """Children of an element that could not be built: only checked, for validate."""
         if self.problems is None:
             return
         for child in children:
-            self._build_node(child, blackboard, parent, None, stack, file)
+            self._build_node(child, blackboard, parent, None, stack, doc)
 
     def _report_children(
-        self, manifest: NodeManifest, node_id: str, element: XmlElement, file: str | None
+        self, manifest: NodeManifest, node_id: str, element: Element, doc: XmlDocument | None
     ) -> None:
         low, high = manifest.children_range
-        count = len(element.children)
+        count = len(element)
         kind = manifest.type.value
         if high == 0:
             expected = "no children"
@@ -322,18 +291,18 @@ class TreeBuilder:
         fix = "wrap the children in a <Sequence>" if high is not None and count > high else (
             "remove its children" if high == 0 else "add the missing children")  # fmt: skip
         self._report(f"{kind} node '{node_id}' must have {expected}, found {count}; {fix}",
-                     file, element.line)  # fmt: skip
+                     doc, element)  # fmt: skip
 
     # -- ports and conditions ----------------------------------------------------------
     def _config(
-        self, manifest: NodeManifest, name: str, where: tuple, element: XmlElement,
-        blackboard: Blackboard, file: str | None, extra_allowed: Iterable[str],
+        self, manifest: NodeManifest, name: str, where: tuple, element: Element,
+        blackboard: Blackboard, doc: XmlDocument | None, extra_allowed: Iterable[str],
     ) -> NodeConfig:  # fmt: skip
         ports = manifest.ports
         attributes = element.attrib
         self._uid += 1
-        config = NodeConfig(blackboard, manifest, self.context, None, self._uid, file,
-                            element.line, {}, {}, *where)  # fmt: skip
+        config = NodeConfig(blackboard, manifest, self.context, None, self._uid, doc, {}, {},
+                            *where)  # fmt: skip
         for attribute in attributes:
             if attribute in ports or attribute in _ALWAYS_ALLOWED or attribute in extra_allowed:
                 continue
@@ -344,14 +313,14 @@ class TreeBuilder:
                 if wanted is not None:
                     self._report(
                         f"node '{name}': unknown attribute '{attribute}'; did you mean '{wanted}'?",
-                        file, element.line,
+                        doc, element,
                     )  # fmt: skip
                 continue
             valid = ", ".join(ports) or "none"
             self._report(
                 f"node '{name}' ({manifest.id}) has no port '{attribute}' (its ports: {valid})"
                 + (close_matches(attribute, ports) or "; remove the attribute"),
-                file, element.line,
+                doc, element,
             )  # fmt: skip
         for port in ports.values():
             raw = attributes.get(port.name)
@@ -361,27 +330,27 @@ class TreeBuilder:
                         self._report(
                             f"node '{name}' ({manifest.id}): input port '{port.name}' "
                             f"({port.type_name}) has no default and is not set; write "
-                            f'{port.name}="..." (a value or a {{key}})', file, element.line,
+                            f'{port.name}="..." (a value or a {{key}})', doc, element,
                         )  # fmt: skip
                     continue
                 raw = port.default
-            self._bind(config, port, raw, name, element, file)
-        config.conditions = self._conditions(element, blackboard, name, file)
+            self._bind(config, port, raw, name, element, doc)
+        config.conditions = self._conditions(element, blackboard, name, doc)
         return config
 
     def _bind(
         self, config: NodeConfig, port: PortInfo, raw: Any, name: str,
-        element: XmlElement, file: str | None,
+        element: Element, doc: XmlDocument | None,
     ) -> None:  # fmt: skip
         key = blackboard_pointer(raw) if isinstance(raw, str) else None
         if key == "=":
             key = port.name
         if key is not None and _types_entries(port.type):
-            typed_by = f"port '{port.name}' of node '{name}' (line {element.line})"
+            typed_by = _PortTyping(port.name, name, doc, element)
             try:
                 config.blackboard.create_entry(key, port.type, typed_by)
             except BehaviorTreeError as exc:
-                self._report(f"node '{name}' ({config.manifest.id}): {exc}", file, element.line)
+                self._report(f"node '{name}' ({config.manifest.id}): {exc}", doc, element)
                 return
         if port.direction is not PortDirection.INPUT:
             out_key = key if key is not None else (raw if isinstance(raw, str) else None)
@@ -395,9 +364,9 @@ class TreeBuilder:
             config.inputs[port.name] = InputBinding(key, None, convert, check)
             return
         if port.script:
-            value = self._script(raw, f"port '{port.name}' of node '{name}'", element, file)
+            value = self._script(raw, f"port '{port.name}' of node '{name}'", element, doc)
         elif isinstance(raw, str):
-            value = self._literal(raw, port, name, element, file)
+            value = self._literal(raw, port, name, element, doc)
         else:
             value = raw  # a typed default given in Python (checked at registration)
         if value is _INVALID:
@@ -407,13 +376,13 @@ class TreeBuilder:
             if problem is not None:
                 self._report(
                     f"node '{name}' ({config.manifest.id}): port '{port.name}' {problem}; "
-                    f"write a value {port.constraint}", file, element.line,
+                    f"write a value {port.constraint}", doc, element,
                 )  # fmt: skip
                 return
         config.inputs[port.name] = InputBinding(None, value)
 
     def _literal(
-        self, raw: str, port: PortInfo, name: str, element: XmlElement, file: str | None
+        self, raw: str, port: PortInfo, name: str, element: Element, doc: XmlDocument | None
     ) -> Any:
         enums = self.context.enums
         if raw in enums and port.type in (int, float):
@@ -424,26 +393,26 @@ class TreeBuilder:
             self._report(
                 f"node '{name}': port '{port.name}' expects {port.type_name}, "
                 f"cannot convert {shown(raw)}: {exc}; write {_example(port.type)}",
-                file, element.line,
+                doc, element,
             )  # fmt: skip
             return _INVALID
 
-    def _script(self, source: str, what: str, element: XmlElement, file: str | None) -> Any:
+    def _script(self, source: str, what: str, element: Element, doc: XmlDocument | None) -> Any:
         try:
             return self.parse_script(source)
         except ScriptSyntaxError as exc:
-            self._report(f"{what}: {exc}; fix the script", file, element.line)
+            self._report(f"{what}: {exc}; fix the script", doc, element)
             return _INVALID
 
     def _conditions(
-        self, element: XmlElement, blackboard: Blackboard, name: str, file: str | None
+        self, element: Element, blackboard: Blackboard, name: str, doc: XmlDocument | None
     ) -> Conditions | None:
         if not any(attribute[:1] == "_" for attribute in element.attrib):
             return None
         scripts = {}
         for attribute, source in element.attrib.items():
             if attribute in CONDITION_ATTRIBUTES:
-                script = self._script(source, f"{attribute} of node '{name}'", element, file)
+                script = self._script(source, f"{attribute} of node '{name}'", element, doc)
                 if script is not _INVALID:
                     scripts[attribute] = script
         if not scripts:
@@ -452,13 +421,13 @@ class TreeBuilder:
 
     # -- SubTree -----------------------------------------------------------------------
     def _build_subtree(
-        self, tree_id: str, name: str, where: tuple, element: XmlElement,
-        parent_blackboard: Blackboard, stack: tuple[str, ...], file: str | None,
+        self, tree_id: str, name: str, where: tuple, element: Element,
+        parent_blackboard: Blackboard, stack: tuple[str, ...], doc: XmlDocument | None,
     ) -> TreeNode | None:  # fmt: skip
         manifest = self.manifests["SubTree"]
         if not tree_id:
             self._report('<SubTree> needs an ID attribute: the ID of the tree to call; write '
-                         '<SubTree ID="TreeName">', file, element.line)  # fmt: skip
+                         '<SubTree ID="TreeName">', doc, element)  # fmt: skip
             return None
         model = self.subtree_models.get(tree_id)
         remap = {
@@ -467,9 +436,9 @@ class TreeBuilder:
         }  # fmt: skip
         autoremap = False
         try:
-            autoremap = parse_bool(element.attrib.get("_autoremap", "false"))
+            autoremap = parse_bool(element.get("_autoremap", "false"))
         except ValueError as exc:
-            self._report(f"SubTree '{name}': _autoremap: {exc}", file, element.line)
+            self._report(f"SubTree '{name}': _autoremap: {exc}", doc, element)
         if model is not None:
             for port_name in remap:
                 if port_name not in model.ports:
@@ -477,7 +446,7 @@ class TreeBuilder:
                         f"SubTree '{tree_id}' has no port '{port_name}' in its TreeNodesModel"
                         + (close_matches(port_name, model.ports)
                            or "; declare it in the model or remove the attribute"),
-                        file, element.line,
+                        doc, element,
                     )  # fmt: skip
             # BT.CPP xml_parsing.cpp: without _autoremap, a model port the XML does not set
             # takes its default, and one without a default is mandatory.
@@ -490,7 +459,7 @@ class TreeBuilder:
                         f"SubTree '{tree_id}': its TreeNodesModel declares the port "
                         f"'{port.name}' without a default, and this SubTree does not set it; "
                         f'write {port.name}="{{key}}" or a value, or give the port a default',
-                        file, element.line,
+                        doc, element,
                     )  # fmt: skip
                     continue
                 remap[port.name] = default
@@ -501,21 +470,21 @@ class TreeBuilder:
             if key is not None:
                 child_blackboard.add_subtree_remapping(internal, internal if key == "=" else key)
                 continue
-            self._subtree_literal(child_blackboard, internal, value, model, name, element, file)
-        config = self._config(manifest, name, where, element, parent_blackboard, file,
+            self._subtree_literal(child_blackboard, internal, value, model, name, element, doc)
+        config = self._config(manifest, name, where, element, parent_blackboard, doc,
                               extra_allowed=[*remap, "_autoremap"])  # fmt: skip
         node = manifest.builder(name, config)
         node.subtree_id = tree_id
         node.subtree_blackboard = child_blackboard
         self.nodes.append(node)
-        root = self._build_tree(tree_id, child_blackboard, config, stack, file, element.line)
+        root = self._build_tree(tree_id, child_blackboard, config, stack, doc, element)
         if root is not None:
             node.add_child(root)
         return node
 
     def _subtree_literal(
         self, blackboard: Blackboard, internal: str, text: str, model: NodeManifest | None,
-        name: str, element: XmlElement, file: str | None,
+        name: str, element: Element, doc: XmlDocument | None,
     ) -> None:  # fmt: skip
         """A literal SubTree port value goes into the SubTree's own blackboard (never
         remapped). As BT.CPP 4.10 does, a number is kept as a number: `5` an int entry,
@@ -526,7 +495,7 @@ class TreeBuilder:
         number = subtree_literal_number(text)
         if number is None:
             value = text if port is None or declared is None else (
-                self._literal(text, port, name, element, file))  # fmt: skip
+                self._literal(text, port, name, element, doc))  # fmt: skip
             if value is not _INVALID:
                 blackboard.set_local(internal, value)
             return
@@ -537,10 +506,10 @@ class TreeBuilder:
                 f"SubTree '{name}': port '{internal}' is declared {type_name(declared)} in "
                 f"its TreeNodesModel, but BT.CPP stores the literal '{text}' as "
                 f"{'an int' if kind is int else 'a double'} (a port of the other type on "
-                f"that entry is a load error there); {fix}", file, element.line,
+                f"that entry is a load error there); {fix}", doc, element,
             )  # fmt: skip
             return
-        typed_by = f'the SubTree literal {internal}="{text}" (line {element.line})'
+        typed_by = _LiteralTyping(internal, text, doc, element)
         blackboard.set_local(internal, number, kind, typed_by)
 
 
@@ -550,17 +519,28 @@ def _chain_text(chain: tuple[str, ...]) -> str:
     return " -> ".join((*chain[:4], f"... {len(chain) - 6} more ...", *chain[-2:]))
 
 
-def _adder(node: TreeNode) -> Callable[[TreeNode], None]:
-    """How to attach a child to `node` (a ControlNode's list append, without the call)."""
-    if type(node).add_child is ControlNode.add_child:
-        return node.children.append  # type: ignore[attr-defined]
-    return node.add_child  # type: ignore[attr-defined]
-
-
 _INVALID: Any = object()  # a value that could not be read (its problem was reported)
-# The bindings of a node without ports or attributes (shared: nothing writes them).
-_NO_INPUTS: Mapping[str, InputBinding] = MappingProxyType({})
-_NO_OUTPUTS: Mapping[str, str] = MappingProxyType({})
+
+
+class _PortTyping:
+    """What typed a blackboard entry, said only if a conflict needs it (with the line)."""
+
+    __slots__ = ("doc", "element", "node", "port")
+
+    def __init__(self, port: str, node: str, doc: XmlDocument | None, element: Element):
+        self.port, self.node, self.doc, self.element = port, node, doc, element
+
+    def __str__(self) -> str:
+        line = self.doc.line(self.element) if self.doc is not None else None
+        return f"port '{self.port}' of node '{self.node}' (line {line})"
+
+
+class _LiteralTyping(_PortTyping):
+    """A SubTree literal that typed its entry: `port` the SubTree port, `node` the text."""
+
+    def __str__(self) -> str:
+        line = self.doc.line(self.element) if self.doc is not None else None
+        return f'the SubTree literal {self.port}="{self.node}" (line {line})'
 
 
 def _example(port_type: Any) -> str:
@@ -614,18 +594,18 @@ def expanded_size(
     return result.get(tree_id, (0, 0, (tree_id,)))
 
 
-def _local_size(tree: XmlElement) -> tuple[int, int, list[tuple[str, int]]]:
+def _local_size(tree: Element) -> tuple[int, int, list[tuple[str, int]]]:
     """Elements of one <BehaviorTree>, its depth, and its SubTree calls with their depth."""
     count = deepest = 0
     calls: list[tuple[str, int]] = []
-    pending = [(child, 1) for child in tree.children]
+    pending = [(child, 1) for child in tree]
     while pending:
         element, depth = pending.pop()
         count += 1
         deepest = max(deepest, depth)
         if element.tag == "SubTree":
-            calls.append((element.attrib.get("ID", ""), depth))
-        pending.extend((child, depth + 1) for child in element.children)
+            calls.append((element.get("ID", ""), depth))
+        pending.extend((child, depth + 1) for child in element)
     return count, deepest, calls
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
@@ -14,6 +14,7 @@ if TYPE_CHECKING:
     from ._blackboard import Blackboard
     from ._manifest import NodeManifest
     from ._node import TreeNode
+    from ._xml import XmlDocument
 
 
 class TreeContext:
@@ -135,6 +136,9 @@ CONDITION_ATTRIBUTES = PRE_CONDITIONS + POST_CONDITIONS
 
 
 _NO_ATTRIBUTES: Mapping[str, str] = MappingProxyType({})
+# The bindings of a node without ports (shared: nothing writes them).
+NO_INPUTS: Mapping[str, InputBinding] = MappingProxyType({})
+NO_OUTPUTS: Mapping[str, str] = MappingProxyType({})
 
 
 class NodeConfig:
@@ -147,13 +151,13 @@ class NodeConfig:
     """
 
     __slots__ = ("_child_segments", "_index", "_name", "_parent", "_path", "blackboard",
-                 "conditions", "context", "element", "file", "inputs", "line", "manifest",
+                 "conditions", "context", "document", "element", "inputs", "manifest",
                  "outputs", "uid")  # fmt: skip
 
     def __init__(
         self, blackboard: Blackboard, manifest: NodeManifest, context: TreeContext,
-        path: str | None = "", uid: int = 0, file: str | None = None, line: int | None = None,
-        inputs: Mapping[str, InputBinding] | None = None, outputs: Mapping[str, str] | None = None,
+        path: str | None = "", uid: int = 0, document: XmlDocument | None = None,
+        inputs: Mapping[str, InputBinding] = NO_INPUTS, outputs: Mapping[str, str] = NO_OUTPUTS,
         parent: NodeConfig | str = "", index: int | None = None, name: str = "",
         element: Any = None,
     ):  # fmt: skip
@@ -164,18 +168,29 @@ class NodeConfig:
         self._parent = parent
         self._index = index
         self._name = name
-        self.element = element
+        self.element = element  # its XML element (an xml.etree Element) in `document`
         self.uid = uid
-        self.file = file
-        self.line = line
-        # Where each input port reads from, and the key each output port writes.
-        self.inputs: Any = {} if inputs is None else inputs
-        self.outputs: Any = {} if outputs is None else outputs
+        self.document = document
+        # Where each input port reads from, and the key each output port writes (the
+        # builder's dicts; read-only empty ones for a node without ports).
+        self.inputs: Any = inputs
+        self.outputs: Any = outputs
         self.conditions: Conditions | None = None
 
     @property
     def registration_id(self) -> str:
         return self.manifest.id
+
+    @property
+    def file(self) -> str | None:
+        """The tree file the node was written in (None: text)."""
+        return None if self.document is None else self.document.file
+
+    @property
+    def line(self) -> int | None:
+        """The line of the node's element (looked up when asked: most never are)."""
+        document, element = self.document, self.element
+        return None if document is None or element is None else document.line(element)
 
     @property
     def attributes(self) -> Mapping[str, str]:
@@ -206,14 +221,14 @@ class NodeConfig:
         try:
             segments = self._child_segments
         except AttributeError:  # first use: not set at construction (most never need it)
-            segments = self._child_segments = sibling_segments(self.element.children)
+            segments = self._child_segments = sibling_segments(self.element)
         return segments[index]
 
 
 EXPLICIT_TAGS = frozenset({"Action", "Condition", "Control", "Decorator", "SubTree"})
 
 
-def sibling_segments(children: list[Any]) -> list[str]:
+def sibling_segments(children: Iterable[Any]) -> list[str]:
     """Path segments of siblings: the name, with [index] where siblings share a name."""
     names = []
     for child in children:

@@ -19,6 +19,7 @@ from ._limits import DEFAULT_LIMITS, LoadLimits
 from ._manifest import NodeManifest
 from ._model_xml import write_tree_nodes_model
 from ._node import SimpleActionNode, SimpleConditionNode, TreeNode
+from ._plain_nodes import plain_entry
 from ._ports import PortInfo, blackboard_pointer
 from ._status import NodeStatus
 from ._tree import Tree
@@ -36,6 +37,7 @@ class BehaviorTreeFactory:
         # What a tree file may ask of the loader (sizes, depths, includes): see LoadLimits.
         self.limits = limits if limits is not None else DEFAULT_LIMITS
         self._manifests: dict[str, NodeManifest] = {}
+        self._plain_nodes: dict[str, tuple] = {}  # the builder's fast path (plain_entry)
         self._trees: dict[str, TreeDefinition] = {}
         self._subtree_models: dict[str, NodeManifest] = {}
         self._enums: dict[str, int] = {}
@@ -103,9 +105,13 @@ class BehaviorTreeFactory:
                 f"cannot register it again (from {manifest.origin})"
             )
         self._manifests[manifest.id] = manifest
+        entry = plain_entry(manifest)
+        if entry is not None:
+            self._plain_nodes[manifest.id] = entry
 
     def unregister(self, node_id: str) -> None:
         self._manifests.pop(node_id, None)
+        self._plain_nodes.pop(node_id, None)
 
     @property
     def manifests(self) -> dict[str, NodeManifest]:
@@ -160,7 +166,7 @@ class BehaviorTreeFactory:
         from .scripting import parse_script
 
         return TreeBuilder(self._manifests, self._trees, self._subtree_models, context,
-                           parse_script, problems)  # fmt: skip
+                           parse_script, problems, self._plain_nodes)  # fmt: skip
 
     def _chosen_tree(self, tree_id: str | None, problems: list[TreeLoadError] | None) -> str | None:
         """The tree to create: `tree_id`, else the loaded document's main tree."""

@@ -28,14 +28,49 @@ if TYPE_CHECKING:
     from ._blackboard import Blackboard
     from ._clock import Clock
     from ._config import NodeConfig
+    from ._manifest import NodeManifest
 
 _MISSING: Any = object()
 StatusObserver = Callable[["TreeNode", NodeStatus, NodeStatus], None]
 TickMonitor = Callable[["TreeNode", NodeStatus], None]
 
 
+class _ConfigWhenAsked:
+    """`TreeNode.config` of a node the builder's fast path made (_plain_nodes.py): made
+    from what the node keeps (`_config_parent`, `_index`, `_element`, `_uid`,
+    `_manifest`) the first time it is asked for; most never are, and a NodeConfig per node
+    was a quarter of a load. It is then stored on the node like any other node's config,
+    which, in the instance's __dict__, comes before this (non-data) descriptor."""
+
+    def __get__(self, node: TreeNode | None, owner: type | None = None) -> Any:
+        if node is None:
+            return self
+        from ._config import NodeConfig
+
+        parent = node._config_parent
+        if not isinstance(parent, NodeConfig):
+            parent = parent.config  # a node made by the fast path too
+        node.config = config = NodeConfig(
+            node._blackboard, node._config_manifest, parent.context, None, node._config_uid,
+            parent.document, parent=parent, index=node._config_index, name=node.name,
+            element=node._config_element,
+        )  # fmt: skip
+        return config
+
+
 class TreeNode:
     """Base of every node. Subclass one of the kinds below, not this class."""
+
+    if TYPE_CHECKING:
+        config: NodeConfig
+        # Kept instead of `config` by nodes the builder's fast path made (see above).
+        _config_parent: NodeConfig | TreeNode
+        _config_index: int
+        _config_element: Any
+        _config_uid: int
+        _config_manifest: NodeManifest
+    else:
+        config = _ConfigWhenAsked()
 
     node_type: ClassVar[NodeType]
     # (min, max) children accepted at load time; max None = unbounded.
