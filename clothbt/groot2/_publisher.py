@@ -23,6 +23,7 @@ import logging
 import threading
 import time
 import uuid
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import zmq
@@ -30,6 +31,7 @@ from zmq.utils.monitor import recv_monitor_message
 
 from ..bt import NodeStatus
 from ..bt.loggers.btlog_xml import subtree_instances, write_tree_xml
+from ..errors import ClothbtError
 from . import _json as js
 from . import _protocol as p
 from ._blackboard_dump import blackboards_dump
@@ -45,7 +47,7 @@ MAX_REQUEST_BYTES = 16 * 1024 * 1024
 _PEER_EVENTS = zmq.EVENT_ACCEPTED | zmq.EVENT_DISCONNECTED
 
 
-class PublisherError(RuntimeError):
+class PublisherError(ClothbtError, RuntimeError):
     """The publisher cannot start (port taken, bad address)."""
 
 
@@ -161,6 +163,17 @@ class Groot2Publisher:
     def paused_at(self) -> int | None:
         """The uid of the node a breakpoint is holding the tick at, or None."""
         return self._hooks.waiting_uid
+
+    @property
+    def on_pause(self) -> Callable[[int | None], None] | None:
+        """Called in the ticking thread with the node's uid when a breakpoint starts
+        holding the tick, and with None when it lets the tick go on (the runner stops its
+        tick watchdog meanwhile)."""
+        return self._hooks.on_wait
+
+    @on_pause.setter
+    def on_pause(self, callback: Callable[[int | None], None] | None) -> None:
+        self._hooks.on_wait = callback
 
     @property
     def observing(self) -> bool:

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from ..bt import BehaviorTreeError, NodeStatus, Tree
-from ..bt.loggers import JsonlFileLogger, SqliteLogger, TreeObserver
+from ..bt.loggers import BtlogFileLogger, JsonlFileLogger, SqliteLogger, TreeObserver
 from ._run_folder import RunFolder
 from ._stops import SIGNAL_EXIT_CODES, RunStopped, StopSignals
 from ._tick_watchdog import TickWatchdog, node_in_traceback
@@ -81,18 +81,21 @@ def tick_loop(
     """Tick `tree` every `period_s` seconds of its clock until the root completes, a hook
     or a limit stops it, a node raises, or a stop (signal, watchdog) arrives.
 
-    The transitions go to `transitions.jsonl` and `transitions.db` (SQLite) as they happen
-    and are committed before this returns, whatever happened; the tree is halted first, so
-    every RUNNING node is stopped.
+    The transitions go to `transitions.jsonl`, `transitions.db` (SQLite) and
+    `transitions.btlog` (Groot2's replay, timed by the tree's clock) as they happen and are
+    committed before this returns, whatever happened; the tree is halted first, so every
+    RUNNING node is stopped.
     """
     jsonl = JsonlFileLogger(tree, folder.file("transitions.jsonl"))
     sqlite = SqliteLogger(tree, folder.file("transitions.db"))
+    btlog = BtlogFileLogger(tree, folder.file("transitions.btlog"))
     stats = TreeObserver(tree)
     clock = tree.clock
     ticks = 0
     status = "IDLE"
-    error = None
-    signal_name = stuck = None
+    error: str | None = None
+    signal_name: str | None = None
+    stuck: str | None = None
     started = time.perf_counter()
     try:
         while True:
@@ -125,9 +128,9 @@ def tick_loop(
                 break
             clock.sleep(period_s)
     except RunStopped as caught:
-        stop = stops.resolve(caught)
-        status, error = stop.status, f"{stop.message}; the tree was halted"
-        signal_name, stuck = stop.signal_name, stop.node
+        stopped = stops.resolve(caught)
+        status, error = stopped.status, f"{stopped.message}; the tree was halted"
+        signal_name, stuck = stopped.signal_name, stopped.node
         _halt(tree, stops, watchdog)
     except KeyboardInterrupt:  # raised by a node itself, or no handler installed
         status, error = "INTERRUPTED", "interrupted (KeyboardInterrupt); the tree was halted"
@@ -145,9 +148,9 @@ def tick_loop(
         _write_traceback(folder)
         _halt(tree, stops, watchdog)
     except Exception as exc:  # a bug or a simulation failure: keep the traceback
-        node = node_in_traceback(exc.__traceback__)
+        where = node_in_traceback(exc.__traceback__)
         status = "ERROR"
-        error = f"{type(exc).__name__}: {exc}" + (f" (in {node})" if node else "")
+        error = f"{type(exc).__name__}: {exc}" + (f" (in {where})" if where else "")
         _write_traceback(folder)
         _halt(tree, stops, watchdog)
     finally:
@@ -155,7 +158,7 @@ def tick_loop(
         wall = time.perf_counter() - started
         with stops.deferred():
             stats.close()
-            for logger in (jsonl, sqlite):
+            for logger in (jsonl, sqlite, btlog):
                 with contextlib.suppress(Exception):
                     logger.close()
     statistics = {

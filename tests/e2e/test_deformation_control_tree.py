@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pytest
 
+pytestmark = pytest.mark.slow  # simulations of whole runs
 SCENES = Path(__file__).parent / "scenes"
 
 
