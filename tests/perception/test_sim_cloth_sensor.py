@@ -31,7 +31,9 @@ def _scene(tmp_path, which: str):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("which", ["folded_corner.yaml", "normal_3", "hard_1"])
+@pytest.mark.parametrize(
+    "which", ["folded_corner.yaml", "normal_3", "normal_12", "hard_1", "hard_20"]
+)
 def test_the_outline_is_within_two_centimetres_of_the_cloth(tmp_path, which):
     scene = _scene(tmp_path, which)
     robot = load_robot(ROOT / "robots" / "a1_gluon.yaml")

@@ -6,7 +6,7 @@ from typer.testing import CliRunner
 
 from clothbt.cli import app
 from clothbt.config import load_scene
-from clothbt.scenegen import generate_scene
+from clothbt.scenegen import SHIPPED_ROBOTS, generate_scene, long_side_standing_pose
 
 runner = CliRunner()
 
@@ -27,6 +27,21 @@ def test_random_writes_a_scene_that_loads_and_repeats(tmp_path):
     runner.invoke(app, ["scenes", "random", "--seed", "11", "--difficulty", "hard",
                         "--out", str(again)])  # fmt: skip
     assert again.read_bytes() == out.read_bytes()
+    # the file keeps the hard promise: middle features beyond reach from both long sides
+    middle = [f for f in scene.features if abs(f.uv[1] - 0.5) < 0.1]
+    assert len(middle) >= 2
+    for feature in middle:
+        target = (*scene.target_xy(feature.id), scene.table.height)
+        for robot in SHIPPED_ROBOTS:
+            assert long_side_standing_pose(scene, target, robot) is None, (feature.id, robot)
+
+
+def test_scenes_alone_lists_the_shipped_scenes_and_random_is_its_subcommand():
+    listing = runner.invoke(app, ["scenes"])
+    assert listing.exit_code == 0, listing.output
+    assert "scenes/tablecloth.yaml" in listing.output
+    assert "scenes/folded_corner.yaml" in listing.output
+    assert "random" in runner.invoke(app, ["scenes", "--help"]).output
 
 
 def test_random_defaults_to_normal_and_refuses_bad_arguments(tmp_path):
