@@ -14,6 +14,7 @@ from ._robot import (
     RobotConfig,
 )
 from ._scene import (
+    FOLD_MAX_BENDING_STIFFNESS,
     CameraConfig,
     ClothConfig,
     ClothPhysics,
@@ -27,6 +28,7 @@ from ._types import PlanarPose, Pose3D, resolve_path
 from ._yaml import read_yaml_file
 
 __all__ = [
+    "FOLD_MAX_BENDING_STIFFNESS",
     "ArmConfig",
     "BaseConfig",
     "CameraConfig",
