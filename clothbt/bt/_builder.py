@@ -218,7 +218,9 @@ class TreeBuilder:
                 config = NodeConfig(blackboard, manifest, self.context, None, self._uid, doc,
                                     NO_INPUTS, NO_OUTPUTS, parent, index, name,
                                     element)  # fmt: skip
-            node = manifest.builder(name, config)
+            builder = manifest.builder
+            assert builder is not None  # only a SubTree model has none (built above)
+            node = builder(name, config)
         except TreeLoadError:
             raise
         except BehaviorTreeError as exc:
@@ -473,6 +475,7 @@ class TreeBuilder:
             self._subtree_literal(child_blackboard, internal, value, model, name, element, doc)
         config = self._config(manifest, name, where, element, parent_blackboard, doc,
                               extra_allowed=[*remap, "_autoremap"])  # fmt: skip
+        assert manifest.builder is not None  # the built-in SubTree's: SubTreeNode
         node = manifest.builder(name, config)
         node.subtree_id = tree_id
         node.subtree_blackboard = child_blackboard

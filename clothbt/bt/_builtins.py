@@ -12,10 +12,13 @@ from .decorators import BUILTIN_DECORATORS, SubTreeNode
 
 if TYPE_CHECKING:
     from ._factory import BehaviorTreeFactory
+    from ._node import TreeNode
 
 
 def register_builtins(factory: BehaviorTreeFactory) -> None:
-    for node_class in (*BUILTIN_CONTROLS, *BUILTIN_DECORATORS, *BUILTIN_ACTIONS):
+    node_classes: tuple[type[TreeNode], ...] = (*BUILTIN_CONTROLS, *BUILTIN_DECORATORS,
+                                                *BUILTIN_ACTIONS)  # fmt: skip
+    for node_class in node_classes:
         factory.register_node_type(node_class, origin="builtin")
     factory._add_manifest(
         NodeManifest("SubTree", NodeType.SUBTREE, {}, SubTreeNode,

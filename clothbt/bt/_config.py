@@ -153,6 +153,7 @@ class NodeConfig:
     __slots__ = ("_child_segments", "_index", "_name", "_parent", "_path", "blackboard",
                  "conditions", "context", "document", "element", "inputs", "manifest",
                  "outputs", "uid")  # fmt: skip
+    _child_segments: list[str]  # made by the first _segment() call
 
     def __init__(
         self, blackboard: Blackboard, manifest: NodeManifest, context: TreeContext,

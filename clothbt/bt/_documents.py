@@ -174,7 +174,7 @@ class DocumentLoader:
                 existing = pending.get(tree_id) or factory._trees.get(tree_id)
                 # Loading the same file (or text) again replaces its trees.
                 if tree_id in pending or (existing is not None and existing.file != file):
-                    previous = existing.file or "text"
+                    previous = (existing.file if existing else file) or "text"
                     self._report(
                         f"BehaviorTree '{tree_id}' is defined twice (first in {previous}); "
                         "rename one of them", file, document.line(element),

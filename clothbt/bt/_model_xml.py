@@ -12,6 +12,7 @@ from __future__ import annotations
 import enum
 import typing
 from collections.abc import Iterable
+from types import GenericAlias
 from typing import Any
 
 from ._convert import type_from_name
@@ -87,10 +88,10 @@ def python_type(cxx_name: str) -> Any:
     for prefix in ("std::vector<", "std::deque<", "std::list<"):
         if name.startswith(prefix) and name.endswith(">"):
             item = python_type(name[len(prefix) : -1])
-            return list[item] if item is not None else list
+            return GenericAlias(list, (item,)) if item is not None else list
     if name.startswith("list[") and name.endswith("]"):
         item = python_type(name[5:-1])
-        return list[item] if item is not None else list
+        return GenericAlias(list, (item,)) if item is not None else list
     return type_from_name(name)
 
 

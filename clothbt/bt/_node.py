@@ -406,7 +406,7 @@ class ControlNode(TreeNode):
     """A node with one or more children in `self.children`."""
 
     node_type = NodeType.CONTROL
-    children_range = (1, None)
+    children_range: ClassVar[tuple[int, int | None]] = (1, None)
 
     def __init__(self, name: str, config: NodeConfig):
         TreeNode.__init__(self, name, config)
@@ -447,10 +447,13 @@ class DecoratorNode(TreeNode):
 
     node_type = NodeType.DECORATOR
     children_range = (1, 1)
+    # Attached by the builder (a decorator of a built tree always has its one child); None
+    # only while the tree is being built, which is when `add_child` and `children` look.
+    child: TreeNode
 
     def __init__(self, name: str, config: NodeConfig):
         super().__init__(name, config)
-        self.child: TreeNode | None = None
+        self.child = None  # type: ignore[assignment]
 
     @property
     def children(self) -> list[TreeNode]:

@@ -152,6 +152,7 @@ def _build(
 
 def adder(node: TreeNode) -> Callable[[TreeNode], None]:
     """How to attach a child to `node` (a ControlNode's list append, without the call)."""
-    if type(node).add_child is ControlNode.add_child:
+    if getattr(type(node), "add_child", None) is ControlNode.add_child:
         return node.children.append  # type: ignore[attr-defined]
-    return node.add_child  # type: ignore[attr-defined]
+    add_child: Callable[[TreeNode], None] = node.add_child  # type: ignore[attr-defined]
+    return add_child

@@ -88,6 +88,8 @@ def load_directory(factory: BehaviorTreeFactory, directory: Path) -> list[Plugin
         module_name = f"clothbt_plugin_{path.stem}_{digest}"
         try:
             spec = importlib.util.spec_from_file_location(module_name, path)
+            if spec is None or spec.loader is None:
+                raise ImportError(f"cannot import {path} as a module")
             module = importlib.util.module_from_spec(spec)
             sys.modules[module_name] = module
             spec.loader.exec_module(module)

@@ -63,9 +63,9 @@ class Interval:
         match = _INTERVAL.match(spec) if isinstance(spec, str) else None
         if match is None:
             raise ValueError(f"range {spec!r}: write an interval such as '(0, 1]' or '[0, inf)'")
-        left, low, high, right = match.groups()
+        left, low_text, high_text, right = match.groups()
         try:
-            bounds = float(low), float(high)
+            bounds = float(low_text), float(high_text)
         except ValueError:
             raise ValueError(f"range {spec!r}: the bounds must be numbers (or inf)") from None
         return cls._checked(*bounds, left == "[", right == "]")

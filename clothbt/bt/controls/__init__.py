@@ -1,5 +1,6 @@
 """Built-in control nodes (one file each, as in BehaviorTree.CPP's src/controls)."""
 
+from .._node import TreeNode
 from .fallback import AsyncFallback, Fallback
 from .if_then_else import IfThenElse
 from .parallel import Parallel
@@ -12,7 +13,7 @@ from .switch import SWITCH_NODES
 from .try_catch import TryCatch
 from .while_do_else import WhileDoElse
 
-BUILTIN_CONTROLS = [
+BUILTIN_CONTROLS: list[type[TreeNode]] = [
     Sequence, AsyncSequence, SequenceWithMemory, ReactiveSequence,
     Fallback, AsyncFallback, ReactiveFallback,
     Parallel, ParallelAll, IfThenElse, WhileDoElse, TryCatch, *SWITCH_NODES,

@@ -1,5 +1,6 @@
 """Built-in decorator nodes (one file each, as in BehaviorTree.CPP's decorators)."""
 
+from .._node import TreeNode
 from .delay import Delay
 from .entry_updated import SkipUnlessUpdated, WaitValueUpdate
 from .force_failure import ForceFailure
@@ -14,7 +15,7 @@ from .run_once import RunOnce
 from .subtree import SubTreeNode
 from .timeout import Timeout
 
-BUILTIN_DECORATORS = [
+BUILTIN_DECORATORS: list[type[TreeNode]] = [
     Inverter, ForceSuccess, ForceFailure, Repeat, RetryUntilSuccessful,
     KeepRunningUntilFailure, Timeout, Delay, RunOnce, Precondition,
     SkipUnlessUpdated, WaitValueUpdate, *LOOP_NODES,

@@ -9,7 +9,7 @@ filled in), the pre/post conditions, then the TreeNodesModel of every registered
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, TypeGuard
 
 from .._config import CONDITION_ATTRIBUTES
 from .._model_xml import XmlNode, print_xml, tree_nodes_model_element
@@ -20,6 +20,7 @@ if TYPE_CHECKING:
     from .._blackboard import Blackboard
     from .._node import TreeNode
     from .._tree import Tree
+    from ..decorators.subtree import SubTreeNode
 
 # The numbers BT.CPP gives the statuses on the wire and in .btlog files.
 STATUS_CODES = {IDLE: 0, RUNNING: 1, SUCCESS: 2, FAILURE: 3, SKIPPED: 4}
@@ -41,7 +42,7 @@ class SubtreeInstance:
         return self.path or self.tree_id
 
 
-def is_subtree(node: TreeNode) -> bool:
+def is_subtree(node: TreeNode) -> TypeGuard[SubTreeNode]:
     return node.config.manifest.type is NodeType.SUBTREE
 
 
@@ -68,7 +69,7 @@ def children_of(node: TreeNode) -> list[TreeNode]:
     return getattr(node, "children", None) or []
 
 
-def subtree_path(node: TreeNode, parent_path: str) -> str:
+def subtree_path(node: SubTreeNode, parent_path: str) -> str:
     """BT.CPP's path of a SubTree instance: its `name`, else `ID::uid`, under its parent's."""
     attributes = node.config.attributes
     segment = attributes.get("name", f"{node.subtree_id}::{node.uid}")

@@ -47,7 +47,7 @@ class TreeObserver:
 
     def reset(self) -> None:
         for stats in self.statistics.values():
-            stats.__init__()
+            stats.__dict__.update(NodeStatistics().__dict__)
 
     def close(self) -> None:
         for remove in self._remove:

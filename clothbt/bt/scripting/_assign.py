@@ -136,7 +136,7 @@ def _update(
             raise unusable(entry)
         return entry, entry.value
 
-    def combined(current: object, value: object) -> object:
+    def combined(current: object, value: object) -> Any:
         if compound and symbol != "+" and (isinstance(current, str) or isinstance(value, str)):
             raise ScriptRuntimeError(
                 f"operator '{op}' is not defined for strings, got {ops.describe(current)} "
@@ -145,7 +145,7 @@ def _update(
         return ops.arithmetic(symbol, current, value)
 
     if isinstance(operand_node, Literal) and type(operand_node.value) in FAST_TYPES:
-        c = operand_node.value
+        c: Any = operand_node.value
         if not (symbol == "/" and c == 0):
             plus = symbol == "+"
 

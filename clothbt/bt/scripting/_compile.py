@@ -84,7 +84,7 @@ def _arithmetic(node: Binary) -> Evaluator:
     left_node = folded(node.left)
 
     if isinstance(right_node, Literal) and type(right_node.value) in FAST_TYPES:
-        c = right_node.value
+        c: Any = right_node.value
         if op == "/" and c == 0:
             pass  # general closure below reports the division by zero
         elif isinstance(left_node, Name):

@@ -64,7 +64,8 @@ def tokenize(source: str) -> list[Token]:
 def _number(source: str, m: re.Match[str], kind: str | None, text: str, pos: int) -> object:
     glued = _AFTER_NUMBER_RE.match(source, m.end())
     if glued is not None:
-        bad = source[pos : _WORD_RE.match(source, m.end()).end()]
+        word = _WORD_RE.match(source, m.end())
+        bad = source[pos : word.end() if word is not None else glued.end()]
         raise ScriptSyntaxError(f"invalid number '{bad}'", source, pos)
     if kind == "real":
         return float(text)

@@ -13,6 +13,7 @@ import numbers
 import operator
 import re
 from collections.abc import Callable, Mapping
+from typing import Any
 
 from .._errors import ScriptRuntimeError
 from .._limits import MAX_SCRIPT_STRING
@@ -245,7 +246,7 @@ def not_equal(a: object, b: object) -> bool:
     return not equal(a, b)
 
 
-ORDERING: dict[str, Callable[[object, object], bool]] = {
+ORDERING: dict[str, Callable[[Any, Any], Any]] = {
     "==": equal,
     "!=": not_equal,
     "<": operator.lt,
