@@ -113,6 +113,10 @@ def test_cli_serves_groot_and_a_taken_port_is_exit_2(tmp_path):
     assert json.loads((tmp_path / "b" / "summary.json").read_text())["status"] == "ERROR"
 
 
+class RunEndedFirst(Exception):
+    """The run finished before the test could pause it (its thread was not scheduled)."""
+
+
 def hold_a_breakpoint(request: RunRequest, uid_of, hold_s: float) -> tuple:
     """Run `request` in a thread; pause it at the node `uid_of(xml)` for `hold_s`."""
     import zmq
@@ -136,6 +140,11 @@ def hold_a_breakpoint(request: RunRequest, uid_of, hold_s: float) -> tuple:
 
     def ask(kind: str, body: bytes | None = None) -> list[bytes]:
         req.send_multipart([struct.pack("<BBI", 2, ord(kind), 1)] + ([body] if body else []))
+        deadline = time.monotonic() + 120
+        while not req.poll(50):  # a run that has ended answers nothing: don't wait for it
+            if not worker.is_alive():
+                raise RunEndedFirst(f"the run ended before answering {kind!r}: {result}")
+            assert time.monotonic() < deadline, f"no answer to {kind!r} in 120 s"
         return req.recv_multipart()
 
     try:
@@ -191,15 +200,20 @@ def assert_clock_held(recorder: Recorder, hold_s: float) -> None:
 def test_a_breakpoint_freezes_the_run_clock_and_the_tick_watchdog(tmp_path):
     tree = tmp_path / "loop.xml"
     tree.write_text(LOOP)
+    max_ticks = 1_000
     for _ in range(5):
         request = RunRequest(tree_file=tree, backend="none", clock="sim", rate_hz=100,
-                             max_ticks=1_000, groot_port=free_port(), tick_timeout_s=0.3,
+                             max_ticks=max_ticks, groot_port=free_port(), tick_timeout_s=0.3,
                              out_dir=tmp_path / "run")  # fmt: skip
         try:
             outcome, recorder = hold_a_breakpoint(request, _uid_of("mark"), hold_s=1.0)
             break
         except RunSetupError:  # the port was taken meanwhile: another one
             continue
+        except RunEndedFirst:  # a loaded machine let the run finish first: a longer one
+            max_ticks *= 4
+    else:
+        pytest.fail("no run could be paused in 5 attempts")
     # paused 1 s with --tick-timeout 0.3 s: the watchdog did not count the pause
     assert outcome.status == "MAX_TICKS", outcome.error
     assert_clock_held(recorder, 1.0)
