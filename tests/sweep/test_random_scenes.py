@@ -3,7 +3,6 @@ running them; and the clear error while the generator is not installed."""
 
 from __future__ import annotations
 
-import json
 import sys
 from pathlib import Path
 
@@ -46,28 +45,3 @@ def test_generated_scenes_are_written_validated_and_the_same_again(tmp_path):
         3, "normal", [robot], out_dir=tmp_path, tree_file=tree, features="camera", sweep_seed=5
     )
     assert again == runs
-
-
-@pytest.mark.slow
-def test_a_random_sweep_runs_generated_scenes_end_to_end(tmp_path, ray_session):
-    """`clothbt sweep --random 2`: two generated scenes built and run on Ray; every record
-    carries its generator seed and the drawn parameters the plots are made of."""
-    pytest.importorskip("clothbt.scenegen")
-    tree = tmp_path / "t.xml"
-    tree.write_text(TREE.replace('<CrashIfScene word="crash"/>', ""))
-    out = tmp_path / "out"
-    args = ["sweep", str(tree), "--random", "2", "--seed", "40", "--out", str(out)]
-    result = CliRunner().invoke(app, [*args, "--features", "ground_truth"])
-    assert result.exit_code == 0, result.output
-    records = sorted(
-        (json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()),
-        key=lambda r: r["run_id"],
-    )
-    assert [r["run_id"] for r in records] == ["normal-s40__a1_gluon", "normal-s41__a1_gluon"]
-    for record in records:
-        # the cloth starts displaced, so the check fails: a real world was built and judged
-        assert record["status"] == "FAILURE", record
-        assert record["initial_error_m"] > 0.0
-        assert (out / "runs" / record["run_id"] / "summary.json").is_file()
-    summary = json.loads((out / "summary.json").read_text())
-    assert summary["planned_runs"] == summary["finished_runs"] == 2

@@ -58,6 +58,10 @@ def _stop(process: subprocess.Popen) -> None:
 @pytest.fixture(scope="module")
 def cluster(tmp_path_factory):
     """(address, ray:// address) of a 2-node cluster of 1 CPU each."""
+    import ray
+
+    if ray.is_initialized():  # another test's local Ray would serve `--address` instead
+        ray.shutdown()
     base = tmp_path_factory.mktemp("cluster")
     port, client_port = _free_port(), _free_port()
     head = _start(

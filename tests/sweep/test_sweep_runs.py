@@ -217,3 +217,27 @@ def test_a_run_past_the_timeout_is_stopped_and_recorded(tmp_path, ray_session):
     summary = json.loads((out / "runs" / "slow__a1_gluon" / "summary.json").read_text())
     assert summary["status"] == "INTERRUPTED"  # stopped in order: tree halted, files written
     assert summary["error_kind"] == "timeout" and "--timeout 5 s" in summary["error"]
+
+
+def test_a_random_sweep_runs_generated_scenes_end_to_end(tmp_path, ray_session):
+    """`clothbt sweep --random 2`: two generated scenes built and run on Ray; every record
+    carries its generator seed and the drawn parameters the plots are made of."""
+    pytest.importorskip("clothbt.scenegen")
+    tree = tmp_path / "t.xml"
+    tree.write_text(TREE.replace('<CrashIfScene word="crash"/>', ""))
+    out = tmp_path / "out"
+    args = ["sweep", str(tree), "--random", "2", "--seed", "40", "--out", str(out)]
+    result = CliRunner().invoke(app, [*args, "--features", "ground_truth"])
+    assert result.exit_code == 0, result.output
+    records = sorted(
+        (json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()),
+        key=lambda r: r["run_id"],
+    )
+    assert [r["run_id"] for r in records] == ["normal-s40__a1_gluon", "normal-s41__a1_gluon"]
+    for record in records:
+        # the cloth starts displaced, so the check fails: a real world was built and judged
+        assert record["status"] == "FAILURE", record
+        assert record["initial_error_m"] > 0.0
+        assert (out / "runs" / record["run_id"] / "summary.json").is_file()
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["planned_runs"] == summary["finished_runs"] == 2
