@@ -92,7 +92,14 @@ def report(out: Path) -> None:
         for line in results.read_text().splitlines():
             record = json.loads(line)
             path = out / difficulty / record["run_folder"] / "summary.json"
-            summary = json.loads(path.read_text()) if path.is_file() else {"status": "ERROR"}
+            summary = (
+                json.loads(path.read_text())
+                if path.is_file()
+                else {
+                    "status": record.get("status") or "ERROR",
+                    "error": record.get("failure_reason") or record.get("error_kind") or "",
+                }
+            )  # a run the sweep stopped (its --timeout) may have written no summary
             records.append((record, summary))
         for robot in sorted({r["robot"] for r, _ in records}):
             mine = [(r, s) for r, s in records if r["robot"] == robot]
