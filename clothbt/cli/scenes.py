@@ -11,7 +11,7 @@ from __future__ import annotations
 import typer
 
 from ._common import FlagsAsFlags, app
-from ._shipped import print_table, shipped_files, shown
+from ._shipped import list_shipped
 
 scenes_app = typer.Typer(
     cls=FlagsAsFlags,
@@ -26,25 +26,16 @@ def scenes(ctx: typer.Context) -> None:
     """List the scene files that ship with clothbt (pass one to `clothbt run --scene`)."""
     if ctx.invoked_subcommand is not None:
         return
-    from ..config import ConfigError, load_scene
+    from ..config import SceneConfig, load_scene
 
-    files = shipped_files("scenes")
-    if not files:
-        typer.echo("no scenes found (they ship in the repository's scenes/ folder)")
-        return
-    rows = []
-    for path in files:
-        try:
-            scene = load_scene(path)
-        except ConfigError as exc:
-            rows.append((shown(path), "-", "-", f"does not load: {exc}"))
-            continue
+    def describe(scene: SceneConfig) -> tuple[str, ...]:
         cloth, table = scene.cloth, scene.table
-        rows.append((
-            shown(path),
-            f"{cloth.size[0]:g} x {cloth.size[1]:g} m ({'x'.join(map(str, cloth.resolution))})",
+        grid = "x".join(map(str, cloth.resolution))
+        return (
+            f"{cloth.size[0]:g} x {cloth.size[1]:g} m ({grid})",
             f"{table.size[0]:g} x {table.size[1]:g} m",
             f"{len(scene.features)} features, {len(cloth.initial)} deformation(s), "
             f"max {scene.max_time:g} s: {scene.description}",
-        ))  # fmt: skip
-    print_table(("SCENE", "CLOTH", "TABLE", "WHAT"), rows)
+        )
+
+    list_shipped("scenes", ("SCENE", "CLOTH", "TABLE", "WHAT"), load_scene, describe)
