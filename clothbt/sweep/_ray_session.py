@@ -57,6 +57,11 @@ def _probe(address: str) -> None:
         ) from None
 
 
+# ray:// sometimes fails once while the cluster's client server starts its per-client
+# server (a zombie process seen on a loaded machine); a second connect then works
+CONNECT_ATTEMPTS = 2
+
+
 class RaySession:
     """`with RaySession(address, workers, log_path) as session:` ... `session.capacity` is
     how many runs go at once: the cluster's CPUs (at most `workers` if given)."""
@@ -106,17 +111,28 @@ class RaySession:
 
     def _connect(self, ray: Any) -> None:
         _probe(self.address or "auto")
-        try:
-            with _fds_to(self.log_path):
-                ray.init(address=self.address, logging_level=logging.ERROR, log_to_driver=False)
-        except Exception as exc:  # ConnectionError, or ray://'s own errors
-            raise SweepSetupError(
-                f"--address {self.address}: cannot connect to a Ray cluster ({exc}); start "
-                "one with `ray start --head` (see the README) or leave --address out to run "
-                "locally"
-            ) from None
+        for attempt in range(CONNECT_ATTEMPTS):
+            try:
+                with _fds_to(self.log_path):
+                    ray.init(address=self.address, logging_level=logging.ERROR,
+                             log_to_driver=False)  # fmt: skip
+                break
+            except Exception as exc:  # ConnectionError, or ray://'s own errors
+                # a failed ray:// connect leaves this process in client mode, where no
+                # later ray.init (a retry, the next sweep of a notebook) can work
+                with contextlib.suppress(Exception), _fds_to(self.log_path):
+                    ray.shutdown()
+                if attempt + 1 == CONNECT_ATTEMPTS:
+                    raise self._cannot_connect(exc) from None
         self._owned = True  # disconnects only: the cluster keeps running
         self.description = f"the Ray cluster at {self.address}"
+
+    def _cannot_connect(self, exc: Exception) -> SweepSetupError:
+        return SweepSetupError(
+            f"--address {self.address}: cannot connect to a Ray cluster ({exc}); start "
+            "one with `ray start --head` (see the README) or leave --address out to run "
+            "locally"
+        )
 
     def __exit__(self, *exc: object) -> None:
         if self._owned:
