@@ -148,7 +148,7 @@ def main() -> None:
     print("\nper run (median; max): seconds")
     print(
         f"  dispatch, submitted -> running      {median(dispatch):.3f}; {max(dispatch):.3f}"
-        f"  (first task of each worker, a new process: "
+        f"  (first task of each worker, warmed up when the session started: "
         f"{', '.join(f'{d:.2f}' for d in first_per_worker)})"
     )
     print(

@@ -15,7 +15,7 @@ import numpy as np
 from ._time_series import read_time_series
 
 
-def _pyplot():
+def pyplot():
     import matplotlib
 
     matplotlib.use("Agg")  # headless: files only
@@ -49,7 +49,7 @@ def _tolerance(folder: Path) -> float | None:
 
 
 def plot_feature_error(series: dict[str, list], path: Path, tolerance: float | None) -> Path:
-    plt = _pyplot()
+    plt = pyplot()
     t = np.asarray(series["t"])
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     top.plot(t, series["error"], label="measured", color="tab:blue")
@@ -74,7 +74,7 @@ def plot_feature_error(series: dict[str, list], path: Path, tolerance: float | N
 
 
 def plot_top_down(series: dict[str, list], geometry: dict, path: Path) -> Path:
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 6))
     table = geometry.get("table_corners")
     if table:

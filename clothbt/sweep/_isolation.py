@@ -16,22 +16,25 @@ from types import FrameType
 
 
 @contextlib.contextmanager
-def captured_output(log_path: Path) -> Iterator[None]:
+def captured_output(log_path: Path, crash_traces: bool = True) -> Iterator[None]:
     """Point this process's stdout and stderr (the file descriptors: C libraries' output
-    too) at `log_path` (appended), and restore them after."""
+    too, such as Ray's while it starts and stops) at `log_path` (appended), and restore
+    them after; with `crash_traces`, a crash writes the Python stack there too."""
     sys.stdout.flush()
     sys.stderr.flush()
     saved = os.dup(1), os.dup(2)
     with open(log_path, "ab", buffering=0) as log:
         os.dup2(log.fileno(), 1)
         os.dup2(log.fileno(), 2)
-        faulthandler.enable(file=log, all_threads=True)
+        if crash_traces:
+            faulthandler.enable(file=log, all_threads=True)
         try:
             yield
         finally:
             sys.stdout.flush()
             sys.stderr.flush()
-            faulthandler.disable()
+            if crash_traces:
+                faulthandler.disable()
             os.dup2(saved[0], 1)
             os.dup2(saved[1], 2)
             os.close(saved[0])

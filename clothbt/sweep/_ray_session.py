@@ -9,32 +9,12 @@ import logging
 import os
 import shutil
 import socket
-import sys
 import tempfile
-from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+from ._isolation import captured_output
 from ._plan import SweepSetupError
-
-
-@contextlib.contextmanager
-def _fds_to(log_path: Path) -> Iterator[None]:
-    """Ray's C++ parts print to the process's stderr while starting and stopping; keep that
-    in the sweep's ray.log instead of the user's terminal."""
-    sys.stdout.flush()
-    sys.stderr.flush()
-    saved = os.dup(1), os.dup(2)
-    with open(log_path, "ab", buffering=0) as log:
-        os.dup2(log.fileno(), 1)
-        os.dup2(log.fileno(), 2)
-        try:
-            yield
-        finally:
-            os.dup2(saved[0], 1)
-            os.dup2(saved[1], 2)
-            os.close(saved[0])
-            os.close(saved[1])
 
 
 def _probe(address: str) -> None:
@@ -60,6 +40,7 @@ def _probe(address: str) -> None:
 # ray:// sometimes fails once while the cluster's client server starts its per-client
 # server (a zombie process seen on a loaded machine); a second connect then works
 CONNECT_ATTEMPTS = 2
+WARM_UP_S = 60.0  # s: the longest the sweep waits for its workers to import the run's modules
 
 
 class RaySession:
@@ -91,13 +72,32 @@ class RaySession:
             raise SweepSetupError(f"the Ray cluster at {self.address} has no CPU to run on")
         self.capacity = min(cpus, self.workers) if self.workers else cpus
         self.cluster_cpus = cpus
+        self._warm_up()
         return self
+
+    def _warm_up(self) -> None:
+        """Start `capacity` worker processes and import in each what a run loads on first
+        use (about 1 s with the process's start): paid once here, with Ray's own start,
+        rather than by the first run of each worker. Best effort: a worker that fails here
+        fails its runs too, and says why there."""
+        from ..runner import preload
+
+        task = self.ray.remote(num_cpus=1, max_retries=0)(preload)
+        refs = [task.remote() for _ in range(self.capacity)]
+        _, late = self.ray.wait(refs, num_returns=len(refs), timeout=WARM_UP_S)
+        for ref in late:
+            self.ray.cancel(ref, force=True)
+
+    def _quiet(self) -> contextlib.AbstractContextManager[None]:
+        """Ray's C++ parts print to the process's stderr while starting and stopping: into
+        the sweep's ray.log instead of the user's terminal."""
+        return captured_output(self.log_path, crash_traces=False)
 
     def _start_local(self, ray: Any) -> None:
         workers = self.workers or os.cpu_count() or 1
         # short path: Ray's sockets live in it, and unix socket paths are limited to 107 bytes
         self._temp_dir = tempfile.mkdtemp(prefix="clothbt-ray-", dir="/tmp")
-        with _fds_to(self.log_path):
+        with self._quiet():
             ray.init(
                 num_cpus=workers,
                 include_dashboard=False,
@@ -113,14 +113,14 @@ class RaySession:
         _probe(self.address or "auto")
         for attempt in range(CONNECT_ATTEMPTS):
             try:
-                with _fds_to(self.log_path):
+                with self._quiet():
                     ray.init(address=self.address, logging_level=logging.ERROR,
                              log_to_driver=False)  # fmt: skip
                 break
             except Exception as exc:  # ConnectionError, or ray://'s own errors
                 # a failed ray:// connect leaves this process in client mode, where no
                 # later ray.init (a retry, the next sweep of a notebook) can work
-                with contextlib.suppress(Exception), _fds_to(self.log_path):
+                with contextlib.suppress(Exception), self._quiet():
                     ray.shutdown()
                 if attempt + 1 == CONNECT_ATTEMPTS:
                     raise self._cannot_connect(exc) from None
@@ -136,7 +136,7 @@ class RaySession:
 
     def __exit__(self, *exc: object) -> None:
         if self._owned:
-            with _fds_to(self.log_path):
+            with self._quiet():
                 self.ray.shutdown()
         if self._temp_dir is not None:
             shutil.rmtree(self._temp_dir, ignore_errors=True)
