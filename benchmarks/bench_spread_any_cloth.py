@@ -1,7 +1,7 @@
 """trees/spread_any_cloth.xml on generated scenes: the issue's numbers, per difficulty and robot.
 
     python benchmarks/bench_spread_any_cloth.py [--scenes 30] [--seed 0] [--workers 1]
-        [--features camera] [--out sweeps/spread_any_cloth] [--report-only]
+        [--timeout 900] [--features camera] [--out sweeps/spread_any_cloth] [--report-only]
 
 For each difficulty (normal, hard) it runs `clothbt sweep trees/spread_any_cloth.xml
 --random N --difficulty D --seed S --robot robots/a1_gluon.yaml --robot
@@ -39,7 +39,7 @@ def sweep(out: Path, difficulty: str, args: argparse.Namespace) -> None:
     command = [
         sys.executable, "-m", "clothbt.cli", "sweep", str(TREE), "--random", str(args.scenes),
         "--difficulty", difficulty, "--seed", str(args.seed), "--features", args.features,
-        "--workers", str(args.workers), "--out", str(out),
+        "--workers", str(args.workers), "--timeout", str(args.timeout), "--out", str(out),
     ]  # fmt: skip
     for robot in ROBOTS:
         command += ["--robot", str(robot)]
@@ -128,6 +128,7 @@ def main() -> None:
     parser.add_argument("--scenes", type=int, default=30, help="generated scenes per difficulty")
     parser.add_argument("--seed", type=int, default=0, help="first scene seed")
     parser.add_argument("--workers", type=int, default=1)
+    parser.add_argument("--timeout", type=float, default=900.0, help="s of wall time per run")
     parser.add_argument("--features", default="camera", choices=("camera", "ground_truth"))
     parser.add_argument("--out", type=Path, default=ROOT / "sweeps" / "spread_any_cloth")
     parser.add_argument("--difficulty", choices=DIFFICULTIES, action="append",
