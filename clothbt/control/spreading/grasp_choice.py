@@ -170,8 +170,8 @@ def plan_grasp(
     errors = state.errors()
     aim = settings.aim * state.tolerance
     cost = task_cost(errors[known], aim)
+    hidden = [int(f) for f, k in zip(state.feature_ids, known, strict=True) if not k]
     if cost <= 0.0:
-        hidden = [int(f) for f, k in zip(state.feature_ids, known, strict=True) if not k]
         why = f"features {hidden} are not seen" if hidden else "every feature is home"
         return GraspDecision(None, f"no seen feature is off its target ({why})")
     feature_xy = state.feature_xy[known]
@@ -259,10 +259,11 @@ def plan_grasp(
             for i in np.flatnonzero(known)
             if errors[i] > aim
         }  # fmt: skip
+        unseen = f"; features {hidden} are not seen" if hidden else ""
         return GraspDecision(
             None,
             f"no reachable grasp is predicted to bring the lagging features {off} (m off) "
-            "closer to their targets",
+            f"closer to their targets{unseen}",
         )
     return GraspDecision(best[1])
 

@@ -145,3 +145,13 @@ def test_walking_times_fit_the_base():
     # the Husky cannot strafe: it turns to the path and back, and approaches straight
     assert wheeled.walk_overhead > legged.walk_overhead + 4.0
     assert legged.walk_speed == pytest.approx(0.75 * 0.75 * 0.4)
+
+
+def test_giving_up_on_a_lagging_feature_names_the_unseen_ones_too():
+    features = np.array(TARGETS, float)
+    features[0] = np.nan  # under a fold or a crease
+    features[1] += [0.0, 0.016]  # just over the aim (half the tolerance): too little to gain
+    decision = decide(state(features, TARGETS, rectangle(0, 0, 1.6, 0.7)))
+    assert decision.plan is None
+    assert "lagging features {2: 0.016}" in decision.reason
+    assert decision.reason.endswith("; features [1] are not seen")
