@@ -164,8 +164,9 @@ class DeformationControl(TaskNode, StatefulActionNode):
         task.log.event(now, f"deformation control of features {self._ids}")
         return NodeStatus.RUNNING
 
-    def _measure(self, tcp: np.ndarray) -> np.ndarray | None:
-        """Stacked xy of the controlled features, or None when one cannot be known.
+    def _measure(self, tcp: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+        """(stacked xy of the controlled features, which of its rows the camera measured),
+        or None when one cannot be known.
 
         A hidden feature comes from the task's memory: the grasped one, which the gripper
         hides from the camera, moves with the gripper (fixed-point contact); another one is
@@ -176,9 +177,12 @@ class DeformationControl(TaskNode, StatefulActionNode):
         frame = task.observe()
         now = self.clock.now()
         rows = []
+        measured = []
         for row, fid in enumerate(self._ids):
             index = int(np.flatnonzero(frame.ids == fid)[0])
-            if frame.visible[index]:
+            seen = bool(frame.visible[index])
+            measured += [seen, seen]
+            if seen:
                 xy = frame.xyz[index, :2].copy()
             else:
                 predicted = task.memory.predicted_xy(
@@ -189,7 +193,7 @@ class DeformationControl(TaskNode, StatefulActionNode):
                     return None
                 xy = predicted
             rows.append(xy)
-        return np.concatenate(rows)
+        return np.concatenate(rows), np.array(measured)
 
     def on_running(self) -> NodeStatus:
         task = self.task
@@ -199,8 +203,8 @@ class DeformationControl(TaskNode, StatefulActionNode):
         if now > self._deadline:
             return self._finish(NodeStatus.FAILURE, "timed out")
         tcp = self._motion.tcp_position()
-        y = self._measure(tcp)
-        if y is None:  # a marker is hidden: hold still, learn nothing from this frame
+        measurement = self._measure(tcp)
+        if measurement is None:  # a marker is hidden: hold still, learn nothing from this frame
             self._motion.move_with(np.array([0.0, 0.0, 2.0 * (self._hold_z - tcp[2])]))
             self._jacobian.interrupt()
             if self._blind_since is None:
@@ -208,6 +212,7 @@ class DeformationControl(TaskNode, StatefulActionNode):
             elif now - self._blind_since > self._blind_timeout:
                 return self._finish(NodeStatus.FAILURE, "controlled features not visible")
             return NodeStatus.RUNNING
+        y, measured = measurement
         self._blind_since = None
         errors = np.linalg.norm((y - self._y_star).reshape(-1, 2), axis=1)
         stacked = float(np.linalg.norm(errors))
@@ -221,7 +226,7 @@ class DeformationControl(TaskNode, StatefulActionNode):
             if stacked <= self._stacked_tolerance:
                 return self._finish(NodeStatus.SUCCESS, "converged below the stacked tolerance")
             return self._finish(NodeStatus.FAILURE, "stagnated (local minimum)")
-        self._jacobian.observe(tcp[:2], y)
+        self._jacobian.observe(tcp[:2], y, measured)  # predicted rows teach J nothing
         u = self._controller.command(y, self._y_star)
         if self._reach_xy is not None:
             u, blocked = self._within_reach(u, tcp)

@@ -45,3 +45,32 @@ def test_stagnation_needs_most_of_a_window_without_progress():
     assert not any(progress)  # 2 cm per window: progress
     with pytest.raises(ValueError, match="window_s"):
         StagnationDetector(0.0, 0.003)
+
+
+def _hidden_phase(jacobian, true_j, x, mask):
+    """Feature B (rows 2-3) hidden and predicted through J itself, as DeformationControl
+    predicts a hidden feature from its last sighting, while the gripper moves on."""
+    seen_at, last = x.copy(), true_j[2:] @ x
+    for k in range(100):  # 0.15 m
+        x = x + 0.0015 * np.array([1.0, 0.3 * np.sin(k / 5)])
+        y = np.concatenate([true_j[:2] @ x, last + jacobian.J[2:] @ (x - seen_at)])
+        jacobian.observe(x, y, mask)
+    return jacobian.J
+
+
+def test_rows_predicted_through_j_teach_it_nothing():
+    true_j = np.array([[1.0, 0.0], [0.0, 1.0], [0.4, 0.1], [0.1, 0.4]])
+    jacobian = BroydenJacobian(4, 2, alpha=0.1, min_step=0.001)
+    x = np.zeros(2)
+    for k in range(300):  # both features seen: J learns every row
+        x = x + 0.002 * np.array([np.cos(k / 10), np.sin(k / 10)])
+        jacobian.observe(x, true_j @ x)
+    learned = jacobian.J.copy()
+    unmasked = BroydenJacobian(4, 2, alpha=0.1, min_step=0.001, J0=learned)
+    unmasked.observe(x, true_j @ x)
+    measured = np.array([True, True, False, False])
+    masked = _hidden_phase(jacobian, true_j, x, measured)
+    assert np.array_equal(masked[2:], learned[2:])  # B's rows kept what was measured
+    assert np.abs(masked).max() < 2.0
+    # learning from the predicted rows feeds J back into J: the rows run away
+    assert np.abs(_hidden_phase(unmasked, true_j, x, None)[2:]).max() > 1e6

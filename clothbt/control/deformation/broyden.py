@@ -34,7 +34,10 @@ class BroydenJacobian:
 
     Fed per control step with `observe(x, y)` (the end effector and the task vector now), it
     accumulates small steps: the update comes once the end effector has moved `min_step`
-    from where the last one left it. `interrupt()` after a gap in the measurements.
+    from where the last one left it. `interrupt()` after a gap in the measurements. Rows of
+    y that were not measured (`observe(x, y, measured)`: a hidden feature predicted through
+    J itself) keep their J rows: learning from them feeds J back into J, and such rows grew
+    without bound over a long occlusion (1e10 after 30 s, seen in a sweep).
 
     `alpha` in (0, 1] trades update speed (1 = the new J reproduces the last step exactly)
     against noise rejection. `J0=None` starts from `identity_per_feature` (see there).
@@ -71,40 +74,47 @@ class BroydenJacobian:
         self.J = initial
         self.n_updates = 0
         self.n_skipped = 0
-        self._reference: tuple[np.ndarray, np.ndarray] | None = None  # (x, y) of the last update
+        # (x, y, measured rows) where the last update left off
+        self._reference: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
-    def observe(self, x: np.ndarray, y: np.ndarray) -> bool:
+    def observe(self, x: np.ndarray, y: np.ndarray, measured: np.ndarray | None = None) -> bool:
         """The end effector is at `x` (n_input) and the task at `y` (n_task): update J with
         the step from the reference once it is at least `min_step` long (then the reference
-        moves here). True when J was updated."""
+        moves here). `measured`: (n_task,) bool, the rows of y measured now (default all);
+        a row is learned from only when measured at both ends of the step. True when J was
+        updated."""
         x = np.array(x, dtype=float).reshape(self.n_input)
         y = np.array(y, dtype=float).reshape(self.n_task)
+        rows = (np.ones(self.n_task, dtype=bool) if measured is None
+                else np.asarray(measured, dtype=bool).reshape(self.n_task))  # fmt: skip
         if self._reference is None:
-            self._reference = (x, y)
+            self._reference = (x, y, rows)
             return False
-        x_ref, y_ref = self._reference
+        x_ref, y_ref, rows_ref = self._reference
         dx = x - x_ref
         if float(dx @ dx) < self.min_step * self.min_step:
             return False
-        updated = self.update(dx, y - y_ref)
-        self._reference = (x, y)
+        updated = self.update(dx, y - y_ref, rows & rows_ref)
+        self._reference = (x, y, rows)
         return updated
 
     def interrupt(self) -> None:
         """The measurements had a gap: the next `observe` starts a new reference."""
         self._reference = None
 
-    def update(self, dx: np.ndarray, dy: np.ndarray) -> bool:
-        """Fold in one observed step; returns False (and leaves J unchanged) when skipped."""
+    def update(self, dx: np.ndarray, dy: np.ndarray, rows: np.ndarray | None = None) -> bool:
+        """Fold in one observed step (only the task `rows` given, (n_task,) bool; default
+        all); returns False (and leaves J unchanged) when skipped."""
         dx = np.asarray(dx, dtype=float).reshape(self.n_input)
         dy = np.asarray(dy, dtype=float).reshape(self.n_task)
+        learn = np.ones(self.n_task, dtype=bool) if rows is None else np.asarray(rows, bool)
         step_squared = float(dx @ dx)
-        if step_squared < self.min_step * self.min_step or step_squared == 0.0:
+        if step_squared < self.min_step * self.min_step or step_squared == 0.0 or not learn.any():
             self.n_skipped += 1
             return False
-        if not (np.all(np.isfinite(dx)) and np.all(np.isfinite(dy))):
+        if not (np.all(np.isfinite(dx)) and np.all(np.isfinite(dy[learn]))):
             raise ValueError("Broyden update got non-finite dx or dy")
-        residual = dy - self.J @ dx
+        residual = np.where(learn, dy - self.J @ dx, 0.0)
         self.J = self.J + (self.alpha / step_squared) * np.outer(residual, dx)
         self.n_updates += 1
         return True
