@@ -20,6 +20,7 @@ from ._worker import SweepJob, run_one, write_error_summary
 
 MAX_RETRIES = 1  # Ray re-runs a task once when its worker process dies (system failure)
 GRACE_S = 60.0  # the driver's own limit is the run's limit plus this, per attempt
+STOP_GRACE_S = 30.0  # s a run in flight has to stop in order when the sweep is stopped
 
 OnRecord = Callable[[dict[str, Any]], None]
 
@@ -72,16 +73,53 @@ def execute_on_ray(
                     )
                     on_record(_failed(flight, job, "timeout", reason))
     except KeyboardInterrupt:
-        for ref in in_flight:
-            ray.cancel(ref, force=True)
+        _stop_in_order(ray, in_flight, job, on_record)
         raise
 
 
-def _collect(ray: Any, ref: Any, flight: _Flight, job: SweepJob) -> dict[str, Any]:
+def _stop_in_order(
+    ray: Any, in_flight: dict[Any, _Flight], job: SweepJob, on_record: OnRecord
+) -> None:
+    """Ctrl-C or SIGTERM: each run in flight is asked to stop (ray.cancel raises
+    KeyboardInterrupt in its task: the runner halts the tree and writes its folder, status
+    INTERRUPTED, which is not a result: the next sweep runs it again). A run that finished
+    meanwhile keeps its result. After STOP_GRACE_S the rest are killed, and their folders
+    get a summary that says so."""
+    from ray import exceptions as rex
+
+    for ref in in_flight:
+        ray.cancel(ref, force=False)
+    deadline = time.time() + STOP_GRACE_S
+    while in_flight and time.time() < deadline:
+        ready, _ = ray.wait(list(in_flight), num_returns=1, timeout=0.5)
+        for ref in ready:
+            flight = in_flight.pop(ref)
+            try:
+                on_record(_collect(ray, ref, flight, job, raise_cancelled=True))
+            except rex.TaskCancelledError:
+                # stopped in its tree, the run wrote its folder (INTERRUPTED: not a result);
+                # cancelled before its tree started, it may have left a folder without one
+                folder = Path(job.out_dir) / "runs" / flight.spec.run_id
+                if folder.is_dir() and not (folder / "summary.json").is_file():
+                    _failed(flight, job, "error", "stopped with the sweep (Ctrl-C or "
+                            "SIGTERM) before its tree started")  # fmt: skip
+    for ref, flight in in_flight.items():
+        ray.cancel(ref, force=True)
+        _failed(flight, job, "error", f"killed {STOP_GRACE_S:g} s after the sweep was "
+                "stopped (Ctrl-C or SIGTERM) because it did not stop in order")  # fmt: skip
+
+
+def _collect(
+    ray: Any, ref: Any, flight: _Flight, job: SweepJob, raise_cancelled: bool = False
+) -> dict[str, Any]:
     from ray import exceptions as rex
 
     try:
         record = ray.get(ref)
+    except rex.TaskCancelledError:
+        if raise_cancelled:
+            raise
+        return _failed(flight, job, "error", "the task was cancelled")
     except rex.OutOfMemoryError:
         reason = "killed by Ray's memory monitor: the machine ran out of memory"
         return _failed(flight, job, "crash", reason)
@@ -91,8 +129,6 @@ def _collect(ray: Any, ref: Any, flight: _Flight, job: SweepJob) -> dict[str, An
             "code, os._exit, a signal or the kernel's OOM killer); see its log"
         )
         return _failed(flight, job, "crash", reason)
-    except rex.TaskCancelledError:
-        return _failed(flight, job, "error", "the task was cancelled")
     except rex.RayTaskError as exc:  # a bug in the sweep's own worker code
         cause = str(exc).strip().splitlines()[-1] if str(exc).strip() else repr(exc)
         return _failed(flight, job, "error", f"the worker raised: {cause}")

@@ -14,6 +14,7 @@ from typing import Any, TextIO
 from ._folders import MARKER
 from ._plan import BadScene, RunSpec, SweepSetupError, plan_from_scene_files, resolve_input
 from ._results import ResultsFile, finished_runs
+from ._sigterm import SigtermAsInterrupt
 
 DEFAULT_ROBOT = Path("robots/a1_gluon.yaml")
 DEFAULT_TIMEOUT_S = 1800.0
@@ -44,11 +45,12 @@ class SweepOutcome:
     interrupted: bool
     bad_scenes: list[BadScene]
     summary: dict[str, Any]
+    stopped_by: str = "SIGINT"  # when interrupted: SIGINT (Ctrl-C) or SIGTERM
 
     @property
     def exit_code(self) -> int:
         if self.interrupted:
-            return 130
+            return 143 if self.stopped_by == "SIGTERM" else 130
         return 1 if self.bad_scenes else 0
 
 
@@ -132,11 +134,11 @@ def run_sweep(
     _write_sweep_file(options, runs, bad_scenes)
     if skipped:
         stream.write(f"resuming: {skipped} of {len(runs)} runs already in {results.path}\n")
-    interrupted = False
+    stopped_by = None
     if pending:
         successes = sum(1 for r in done.values() if r["success"])
         progress = SweepProgress(stream, len(runs), skipped, successes)
-        interrupted = _execute(options, pending, plugin_dirs, results, done, stream, progress)
+        stopped_by = _execute(options, pending, plugin_dirs, results, done, stream, progress)
     records = [done[spec.run_id] for spec in runs if spec.run_id in done]
     summary = summarize(
         records,
@@ -152,7 +154,8 @@ def run_sweep(
         stream.write(f"warning: the plots failed ({type(exc).__name__}: {exc})\n")
         plots = []
     write_summary(options.out_dir, summary, plots)
-    outcome = SweepOutcome(len(runs), len(records), skipped, interrupted, bad_scenes, summary)
+    outcome = SweepOutcome(len(runs), len(records), skipped, stopped_by is not None,
+                           bad_scenes, summary, stopped_by or "SIGINT")  # fmt: skip
     _report(outcome, options, stream, resume_hint)
     return outcome
 
@@ -165,8 +168,8 @@ def _execute(
     done: dict[str, dict[str, Any]],
     stream: TextIO,
     progress: Any,
-) -> bool:
-    """Run `pending` on Ray; True when interrupted by Ctrl-C."""
+) -> str | None:
+    """Run `pending` on Ray; the signal that stopped it (SIGINT: Ctrl-C; SIGTERM), if any."""
     from ._ray_executor import execute_on_ray
     from ._ray_session import RaySession
     from ._worker import SweepJob
@@ -192,6 +195,7 @@ def _execute(
         progress.finished(record)
 
     ray_log = out_dir / "ray.log"
+    sigterm = SigtermAsInterrupt()
     try:
         # Ray prints worker deaths and warnings on this process's stdout/stderr: into ray.log
         with (
@@ -205,11 +209,11 @@ def _execute(
                 f"at a time; results in {results.path}\n"
             )
             stream.flush()
-            with progress:
+            with progress, sigterm:
                 execute_on_ray(pending, job, session, on_record)
     except KeyboardInterrupt:
-        return True
-    return False
+        return "SIGTERM" if sigterm.received else "SIGINT"
+    return None
 
 
 def _write_sweep_file(options: SweepOptions, runs: list[RunSpec], bad: list[BadScene]) -> None:
