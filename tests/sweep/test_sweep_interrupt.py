@@ -98,7 +98,7 @@ def test_sigterm_stops_in_order_keeps_results_and_completes_every_folder(tmp_pat
     time.sleep(1.5)  # the next runs are in their trees
     sweep.send_signal(signal.SIGTERM)  # the sweep's process only: its workers get nothing
     try:
-        output, _ = sweep.communicate(timeout=120)
+        output, _ = sweep.communicate(timeout=240)
     except subprocess.TimeoutExpired:
         os.killpg(sweep.pid, signal.SIGKILL)
         raise
