@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
+from contextlib import AbstractContextManager
 from typing import TYPE_CHECKING
 
 from ._errors import BehaviorTreeError
@@ -32,6 +33,7 @@ class Tree:
         self.tree_id = tree_id
         self._context = context
         self._subscribers: list[TransitionCallback] = []
+        self._notification_guard: Callable[[], AbstractContextManager[object]] | None = None
         self._monitors: list[TickCallback] = []
         self._by_path: dict[str, TreeNode] | None = None  # built by the first find()
         # Every node model registered when the tree was created (the factory's).
@@ -131,6 +133,15 @@ class Tree:
         unsubscribe function. With no subscriber, ticking does no observer work at all."""
         return self._add(self._subscribers, callback)
 
+    def set_notification_guard(
+        self, guard: Callable[[], AbstractContextManager[object]] | None
+    ) -> None:
+        """Enter `guard()` around each transition's calls to the subscribers, so that they
+        all see it or none does (a runner defers its signal handling there: a Ctrl-C
+        between two loggers left one a transition short)."""
+        self._notification_guard = guard
+        self._install_observers()
+
     def add_tick_monitor(self, callback: TickCallback) -> Callable[[], None]:
         """Call `callback(node, status)` after every tick of every node (statistics)."""
         return self._add(self._monitors, callback)
@@ -151,12 +162,22 @@ class Tree:
         monitors = tuple(self._monitors)
         clock = self._context.clock
         observer = monitor = None
-        if subscribers:
+        guard = self._notification_guard
+        if subscribers and guard is None:
 
             def observer(node: TreeNode, prev: NodeStatus, new: NodeStatus) -> None:
                 now = clock.now()
                 for callback in subscribers:
                     callback(now, node, prev, new)
+
+        elif subscribers and guard is not None:
+            enter = guard
+
+            def observer(node: TreeNode, prev: NodeStatus, new: NodeStatus) -> None:
+                with enter():
+                    now = clock.now()
+                    for callback in subscribers:
+                        callback(now, node, prev, new)
 
         if monitors:
 

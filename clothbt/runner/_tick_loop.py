@@ -86,6 +86,7 @@ def tick_loop(
     committed before this returns, whatever happened; the tree is halted first, so every
     RUNNING node is stopped.
     """
+    tree.set_notification_guard(stops.deferred)  # each transition reaches every logger
     jsonl = JsonlFileLogger(tree, folder.file("transitions.jsonl"))
     sqlite = SqliteLogger(tree, folder.file("transitions.db"))
     btlog = BtlogFileLogger(tree, folder.file("transitions.btlog"))
@@ -161,6 +162,7 @@ def tick_loop(
             for logger in (jsonl, sqlite, btlog):
                 with contextlib.suppress(Exception):
                     logger.close()
+            tree.set_notification_guard(None)
     statistics = {
         path: {"ticks": s.tick_count, "success": s.success_count, "failure": s.failure_count,
                "skipped": s.skip_count}

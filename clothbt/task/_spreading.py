@@ -109,6 +109,7 @@ def choose_grasp(task: TaskContext, frame: FeatureFrame, cloth: ClothObservation
         walking_distance=lambda a, b: walking_distance(task.keep_out, a, b),
         model=memory.model, settings=memory.settings(task),
         blocked=lambda xy: history.blocked(xy, cost),
+        blocked_from=lambda stop, points: history.blocked_from(stop.xy, points, cost),
     )  # fmt: skip
     plan = decision.plan
     if plan is None:

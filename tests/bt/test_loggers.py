@@ -133,3 +133,31 @@ def test_unsubscribed_tree_does_no_observer_work():
     # back on the fast path: no per-instance entry point, the inlined loops call tick()
     assert all("execute_tick" not in vars(node) and node._plain == node._plain_kind
                for node in tree.nodes if node.config.conditions is None)  # fmt: skip
+
+
+def test_a_notification_guard_wraps_every_subscriber_of_each_transition():
+    """A runner defers its signal handling there, so that a Ctrl-C cannot fall between two
+    loggers of the same transition."""
+    import contextlib
+
+    tree = make_tree()
+    depth = [0]
+
+    @contextlib.contextmanager
+    def guard():
+        depth[0] += 1
+        try:
+            yield
+        finally:
+            depth[0] -= 1
+
+    seen: list[tuple[str, int]] = []
+    tree.subscribe(lambda t, node, prev, new: seen.append(("first", depth[0])))
+    tree.set_notification_guard(guard)
+    tree.subscribe(lambda t, node, prev, new: seen.append(("second", depth[0])))
+    assert tree.tick_while_running(0.01) is NodeStatus.SUCCESS
+    assert len(seen) == 2 * len(EXPECTED) and {d for _, d in seen} == {1}
+    tree.set_notification_guard(None)
+    seen.clear()
+    tree.tick_while_running(0.01)
+    assert seen and {d for _, d in seen} == {0}

@@ -17,69 +17,14 @@ from .conftest import PLUGINS, TREE, read_results, small_scene, write_scenes
 pytestmark = pytest.mark.slow
 
 
-def test_sigint_keeps_finished_results_and_the_same_command_resumes(tmp_path):
-    tree = tmp_path / "wait.xml"  # runs of about 4 s of simulated time each
-    tree.write_text(TREE.replace("<IsClothFlattened/>", '<Sleep msec="3000"/><IsClothFlattened/>'))
-    write_scenes(tmp_path / "scenes", {f"s{i}": small_scene(30 + i) for i in range(5)})
-    out = tmp_path / "out"
-    command = [
-        sys.executable,
-        "-m",
-        "clothbt.cli",
-        "sweep",
-        str(tree),
-        "--scenes",
-        str(tmp_path / "scenes" / "*.yaml"),
-        "--features",
-        "ground_truth",
-        "--plugins",
-        str(PLUGINS),
-        "--workers",
-        "2",
-        "--out",
-        str(out),
-    ]
-    sweep = subprocess.Popen(
-        command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True
-    )
-    results = out / "results.jsonl"
-    deadline = time.monotonic() + 240
-    while not (results.is_file() and results.read_text().count("\n") >= 1):
-        assert sweep.poll() is None, sweep.communicate()[0]
-        assert time.monotonic() < deadline, "no run finished in 240 s"
-        time.sleep(0.2)
-    os.killpg(sweep.pid, signal.SIGINT)  # the whole group, as Ctrl-C in a terminal
-    try:
-        output, _ = sweep.communicate(timeout=120)
-    except subprocess.TimeoutExpired:
-        os.killpg(sweep.pid, signal.SIGKILL)
-        raise
-    assert sweep.returncode == 130, output
-    assert "interrupted:" in output and "to resume, run the same command again" in output
-    assert "Traceback" not in output
-    kept = read_results(out)  # every line whole JSON
-    assert 1 <= len(kept) < 5
-    for record in kept.values():  # finished runs only: none halted by the Ctrl-C
-        assert record["status"] in ("SUCCESS", "FAILURE", "TIMEOUT"), record
-        assert record["error_kind"] is None, record
-    assert json.loads((out / "summary.json").read_text())["complete"] is False
-    assert "incomplete" in (out / "summary.md").read_text()
-
-    again = subprocess.run(command, capture_output=True, text=True, timeout=400)
-    assert again.returncode == 0, again.stdout + again.stderr
-    assert f"resuming: {len(kept)} of 5 runs already" in again.stdout
-    done = read_results(out)
-    assert len(done) == 5 and len(results.read_text().splitlines()) == 5
-    for run_id, record in kept.items():  # not run again
-        assert done[run_id]["timing"] == record["timing"]
-
-
-def test_sigterm_stops_in_order_keeps_results_and_completes_every_folder(tmp_path):
-    """SIGTERM to the sweep's process alone (kill, a batch scheduler): the runs in flight
-    stop in order, each folder ends with its summary, finished results stay, exit 143."""
+def _start(tmp_path, sleep_ms: int, first_seed: int):
+    """A sweep of 5 short runs (each sleeping `sleep_ms` in its tree) on 2 workers, in a
+    session of its own; returns (command, process, out) once the first result is in."""
     tree = tmp_path / "wait.xml"
-    tree.write_text(TREE.replace("<IsClothFlattened/>", '<Sleep msec="6000"/><IsClothFlattened/>'))
-    write_scenes(tmp_path / "scenes", {f"s{i}": small_scene(40 + i) for i in range(5)})
+    tree.write_text(TREE.replace("<IsClothFlattened/>",
+                                 f'<Sleep msec="{sleep_ms}"/><IsClothFlattened/>'))  # fmt: skip
+    scenes = {f"s{i}": small_scene(first_seed + i) for i in range(5)}
+    write_scenes(tmp_path / "scenes", scenes)
     out = tmp_path / "out"
     command = [
         sys.executable, "-m", "clothbt.cli", "sweep", str(tree),
@@ -95,13 +40,49 @@ def test_sigterm_stops_in_order_keeps_results_and_completes_every_folder(tmp_pat
         assert sweep.poll() is None, sweep.communicate()[0]
         assert time.monotonic() < deadline, "no run finished in 240 s"
         time.sleep(0.2)
-    time.sleep(1.5)  # the next runs are in their trees
-    sweep.send_signal(signal.SIGTERM)  # the sweep's process only: its workers get nothing
+    return command, sweep, out
+
+
+def _output(sweep: subprocess.Popen, timeout: float) -> str:
     try:
-        output, _ = sweep.communicate(timeout=240)
+        output, _ = sweep.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
         os.killpg(sweep.pid, signal.SIGKILL)
         raise
+    return output
+
+
+def test_sigint_keeps_finished_results_and_the_same_command_resumes(tmp_path):
+    command, sweep, out = _start(tmp_path, 3000, 30)  # runs of about 4 s simulated each
+    os.killpg(sweep.pid, signal.SIGINT)  # the whole group, as Ctrl-C in a terminal
+    output = _output(sweep, 120)
+    assert sweep.returncode == 130, output
+    assert "interrupted:" in output and "to resume, run the same command again" in output
+    assert "Traceback" not in output
+    kept = read_results(out)  # every line whole JSON
+    assert 1 <= len(kept) < 5
+    for record in kept.values():  # finished runs only: none halted by the Ctrl-C
+        assert record["status"] in ("SUCCESS", "FAILURE", "TIMEOUT"), record
+        assert record["error_kind"] is None, record
+    assert json.loads((out / "summary.json").read_text())["complete"] is False
+    assert "incomplete" in (out / "summary.md").read_text()
+
+    again = subprocess.run(command, capture_output=True, text=True, timeout=400)
+    assert again.returncode == 0, again.stdout + again.stderr
+    assert f"resuming: {len(kept)} of 5 runs already" in again.stdout
+    done = read_results(out)
+    assert len(done) == 5 and len((out / "results.jsonl").read_text().splitlines()) == 5
+    for run_id, record in kept.items():  # not run again
+        assert done[run_id]["timing"] == record["timing"]
+
+
+def test_sigterm_stops_in_order_keeps_results_and_completes_every_folder(tmp_path):
+    """SIGTERM to the sweep's process alone (kill, a batch scheduler): the runs in flight
+    stop in order, each folder ends with its summary, finished results stay, exit 143."""
+    command, sweep, out = _start(tmp_path, 6000, 40)
+    time.sleep(1.5)  # the next runs are in their trees
+    sweep.send_signal(signal.SIGTERM)  # the sweep's process only: its workers get nothing
+    output = _output(sweep, 240)
     assert sweep.returncode == 143, output
     assert "interrupted:" in output and "to resume, run the same command again" in output
     assert "Traceback" not in output and "SIGTERM received" not in output

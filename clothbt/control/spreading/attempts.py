@@ -46,6 +46,8 @@ class GraspHistory:
     radius: float = 0.06
     progress: float = 0.1
     patience: int = 4
+    stop_radius: float = 0.25  # m: from the same stop, grasps this near one that failed
+    same_stop: float = 0.1  # m: stops nearer than this are the same stop
     attempts: list[Attempt] = field(default_factory=list)
 
     @property
@@ -79,6 +81,27 @@ class GraspHistory:
             if unchanged and float(np.linalg.norm(point - attempt.grasp_xy)) < self.radius:
                 return True
         return False
+
+    def blocked_from(
+        self, stop_xy: np.ndarray, points_xy: np.ndarray, cost_now: float
+    ) -> np.ndarray:
+        """(m,) bool: which grasp points (m, 2) not to try from the stop at `stop_xy` (m):
+        those within `stop_radius` of a grasp made from that stop that made no progress on
+        a cloth that has not changed since. Dragging the same part of the cloth from the
+        same side again mostly ends the same way (at the limit of the reach, or stagnating
+        where the cloth will not follow); another stop, or another part, may serve."""
+        points = np.asarray(points_xy, dtype=float).reshape(-1, 2)
+        out = np.zeros(len(points), dtype=bool)
+        here = np.asarray(stop_xy, dtype=float)
+        for attempt in self.attempts:
+            if attempt.kind != "spread" or attempt.progressed(self.progress) is not False:
+                continue
+            if cost_now <= (1.0 - self.progress) * attempt.cost_before:
+                continue  # the cloth changed since
+            if float(np.linalg.norm(here - attempt.stop_xy)) >= self.same_stop:
+                continue
+            out |= np.linalg.norm(points - attempt.grasp_xy, axis=1) < self.stop_radius
+        return out
 
     def stuck(self) -> bool:
         """The last `patience` judged spreading attempts together made no progress (passes

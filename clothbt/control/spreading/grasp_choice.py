@@ -159,11 +159,13 @@ def plan_grasp(
     model: FollowModel | None = None,
     settings: PlannerSettings | None = None,
     blocked: Callable[[np.ndarray], bool] | None = None,
+    blocked_from: Callable[[StandingStop, np.ndarray], np.ndarray] | None = None,
 ) -> GraspDecision:
     """The best grasp action, or none (with the reason) when no reachable grasp is
     predicted to gain `min_gain`. `current_xy`: (2,) m, the base now;
     `walking_distance(a, b)`: m between two base positions; `blocked(grasp_xy)`: True for
-    grasp points not to try again."""
+    grasp points not to try again; `blocked_from(stop, points)`: (m,) bool, points not to
+    try again from that stop."""
     model = model or FollowModel()
     settings = settings or PlannerSettings()
     known = state.known
@@ -211,6 +213,8 @@ def plan_grasp(
     known_index = np.flatnonzero(known)
     for stop in stops:
         reach = stop.reaches(points, settings.reach_margin)
+        if blocked_from is not None and np.any(reach):
+            reach &= ~blocked_from(stop, points)
         if not np.any(reach):
             continue
         index = np.flatnonzero(reach)

@@ -32,6 +32,17 @@ def test_a_point_that_made_progress_may_be_grasped_again():
     assert not history.blocked(np.array([0.5, 0.0]), 0.05)
 
 
+def test_from_the_stop_that_failed_the_cloth_around_it_is_blocked_too():
+    history = GraspHistory()
+    history.start(attempt(0.5, 0.10))  # from the stop at the origin
+    history.judge(0.098)  # no progress
+    points = np.array([[0.53, 0.0], [0.70, 0.0], [0.80, 0.0]])
+    from_there = history.blocked_from(np.array([0.05, 0.0]), points, 0.098)
+    assert from_there.tolist() == [True, True, False]  # within 0.25 m of the grasp
+    assert not history.blocked_from(np.array([0.5, 1.0]), points, 0.098).any()  # another stop
+    assert not history.blocked_from(np.zeros(2), points, 0.05).any()  # the cloth changed
+
+
 def test_stuck_after_patience_attempts_without_progress_unless_a_fold_was_undone():
     history = GraspHistory(patience=3)
     for k, cost in enumerate([0.100, 0.099, 0.097]):

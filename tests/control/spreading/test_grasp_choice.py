@@ -155,3 +155,19 @@ def test_giving_up_on_a_lagging_feature_names_the_unseen_ones_too():
     assert decision.plan is None
     assert "lagging features {2: 0.016}" in decision.reason
     assert decision.reason.endswith("; features [1] are not seen")
+
+
+def test_grasps_blocked_from_one_stop_are_taken_from_another_or_elsewhere():
+    features = np.array(TARGETS, float)
+    features[2] = [-0.55, -0.25]
+    s = state(features, TARGETS, rectangle(0.1, 0, 1.4, 0.7))
+    first = plan(s)
+
+    def from_first_stop(stop, points):
+        same = np.linalg.norm(stop.xy - first.stop.xy) < 0.1
+        return same & (np.linalg.norm(points - first.grasp_xy, axis=1) < 0.25)
+
+    second = plan(s, blocked_from=from_first_stop)
+    assert second is not None
+    moved_stop = np.linalg.norm(second.stop.xy - first.stop.xy) >= 0.1
+    assert moved_stop or np.linalg.norm(second.grasp_xy - first.grasp_xy) >= 0.25
