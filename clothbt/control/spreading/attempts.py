@@ -11,6 +11,7 @@ cost at that attempt (something else made progress). The run gives up when the l
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -70,17 +71,23 @@ class GraspHistory:
             attempt.hidden_after = int(hidden_now)
         return attempt
 
+    def _failed_on_unchanged_cloth(self, cost_now: float) -> Iterator[Attempt]:
+        """The spreading attempts that made no progress, on a cloth that has not changed
+        since (its cost has not fallen by `progress` below theirs before)."""
+        for attempt in self.attempts:
+            if attempt.kind != "spread" or attempt.progressed(self.progress) is not False:
+                continue
+            if cost_now > (1.0 - self.progress) * attempt.cost_before:
+                yield attempt
+
     def blocked(self, grasp_xy: np.ndarray, cost_now: float) -> bool:
         """Whether grasping at `grasp_xy` (m) now would repeat a grasp that made no
         progress on a cloth that has not changed since."""
         point = np.asarray(grasp_xy, dtype=float)
-        for attempt in self.attempts:
-            if attempt.kind != "spread" or attempt.progressed(self.progress) is not False:
-                continue
-            unchanged = cost_now > (1.0 - self.progress) * attempt.cost_before
-            if unchanged and float(np.linalg.norm(point - attempt.grasp_xy)) < self.radius:
-                return True
-        return False
+        return any(
+            float(np.linalg.norm(point - attempt.grasp_xy)) < self.radius
+            for attempt in self._failed_on_unchanged_cloth(cost_now)
+        )
 
     def blocked_from(
         self, stop_xy: np.ndarray, points_xy: np.ndarray, cost_now: float
@@ -93,14 +100,9 @@ class GraspHistory:
         points = np.asarray(points_xy, dtype=float).reshape(-1, 2)
         out = np.zeros(len(points), dtype=bool)
         here = np.asarray(stop_xy, dtype=float)
-        for attempt in self.attempts:
-            if attempt.kind != "spread" or attempt.progressed(self.progress) is not False:
-                continue
-            if cost_now <= (1.0 - self.progress) * attempt.cost_before:
-                continue  # the cloth changed since
-            if float(np.linalg.norm(here - attempt.stop_xy)) >= self.same_stop:
-                continue
-            out |= np.linalg.norm(points - attempt.grasp_xy, axis=1) < self.stop_radius
+        for attempt in self._failed_on_unchanged_cloth(cost_now):
+            if float(np.linalg.norm(here - attempt.stop_xy)) < self.same_stop:
+                out |= np.linalg.norm(points - attempt.grasp_xy, axis=1) < self.stop_radius
         return out
 
     def stuck(self) -> bool:
