@@ -25,6 +25,7 @@ if TYPE_CHECKING:  # the control layer loads on first use: importing clothbt.tas
 
 MAX_UNFOLD_PASSES = 5  # per hidden feature: a fold laid back in part is smaller each pass
 MIN_FLAP_GRASP = 0.04  # m from the fold line: nearer, a pass lays back too little
+RESIDUAL_FOLD = 0.0005  # of the cloth's area: the least the end of a flap left folded lacks
 
 
 @dataclass(frozen=True)
@@ -189,8 +190,15 @@ def choose_unfold(
     rest = feature_rest_xy(task, ids)
     features = np.where(visible[:, None], state.feature_xy, 0.0)
     width, depth = task.scene.cloth.size
-    fold = find_fold(ids, visible, features, rest, (float(width), float(depth)),
-                     cloth.outline_xy, cloth.area_m2)  # fmt: skip
+    size = (float(width), float(depth))
+    fold = find_fold(ids, visible, features, rest, size, cloth.outline_xy, cloth.area_m2)
+    laid_back_in_part = [fid for fid, seen in zip(ids, visible, strict=True)
+                         if not seen and memory.unfold_passes.get(fid)]  # fmt: skip
+    if fold is None and laid_back_in_part:
+        # a pass that grasped short of the tip leaves the end of the flap folded, its
+        # feature still under it: look again at that corner alone, for the little it lacks
+        fold = find_fold(ids, visible, features, rest, size, cloth.outline_xy, cloth.area_m2,
+                         min_missing_fraction=RESIDUAL_FOLD, only=laid_back_in_part)  # fmt: skip
     if fold is None:
         return None
     now = task.clock.now()

@@ -105,7 +105,7 @@ def test_a_folded_corner_is_laid_back_from_a_stop_that_reaches_it(scene_file):
     ctx.features.hide(4)
     action = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
     assert action is not None and action.fold.feature == 4 and not action.pull
-    assert action.stop.reaches(np.array([action.grasp_xy, action.place_xy]), 0.05).all()
+    assert action.stop.reaches(np.array([action.grasp_xy, action.place_xy]), 0.02).all()
     corner = np.array([hx, cy - hy])
     assert np.linalg.norm(action.place_xy - corner) < np.linalg.norm(action.grasp_xy - corner)
     assert action.lift >= 0.05
@@ -118,6 +118,23 @@ def test_a_folded_corner_is_laid_back_from_a_stop_that_reaches_it(scene_file):
     # nothing folded: no action
     ctx.features.show(4)
     assert choose_unfold(ctx, ctx.observe(), Cloth(rectangle(0.0, -0.1, *SIZE)).cloth()) is None
+
+
+def test_the_end_of_a_flap_left_folded_gets_a_pass_of_its_own_after_a_lay_back(scene_file):
+    ctx = fake_task_context(scene=scene_file)
+    # one 5 cm mesh cell of the (+x, -y) corner left folded: less than a fold must lack
+    hx, hy, cy = SIZE[0] / 2, SIZE[1] / 2, -0.1
+    outline = [[-hx, cy - hy], [hx - 0.05, cy - hy], [hx, cy - hy + 0.05], [hx, cy + hy],
+               [-hx, cy + hy]]  # fmt: skip
+    ctx.cloth = Cloth(outline)
+    ctx.features.hide(4)
+    assert choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth()) is None  # no pass yet
+    ctx.spreading.unfold_passes[4] = 1  # a lay-back pass at feature 4 grasped short of the tip
+    action = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
+    assert action is not None and action.fold.feature == 4 and not action.pull
+    np.testing.assert_allclose(action.grasp_xy, action.fold.tip_xy)  # the tip itself
+    np.testing.assert_allclose(action.place_xy, [hx, cy - hy], atol=0.01)  # to the corner
+    assert ctx.spreading.unfold_passes == {4: 2}
 
 
 def test_a_marker_no_longer_seen_on_a_flat_cloth_is_grasped_where_it_was_last_seen(scene_file):

@@ -24,7 +24,7 @@ first.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 from dataclasses import dataclass
 
 import numpy as np
@@ -77,17 +77,24 @@ def flap_grasp(
     plan: FoldPlan,
     stops: list[StandingStop],
     *,
-    reach_margin: float = 0.05,
+    reach_margin: float = 0.02,
     spacing: float = 0.02,
-    edge_inset: float = 0.02,
+    edge_inset: float = 0.0,
 ) -> tuple[StandingStop, np.ndarray, np.ndarray] | None:
     """(stop, grasp_xy, place_xy): the point of the flap furthest from the fold line that
     one stop reaches, with its mirror image, `reach_margin` inside the reach; None when no
-    stop reaches any. Points within `edge_inset` of the flap's outline are left out (the
-    fingers must close on the flap, not beside it)."""
+    stop reaches any. Points within `edge_inset` of the flap's outline are left out.
+
+    The tip itself is the best grasp: the flap beyond a grasp hangs from it while it is
+    carried and lands turned under, marker and all (folded_corner.yaml: grasped 3 cm short
+    of the tip with a 5 cm reach margin, its last 10 cm stayed under; 2 cm short with
+    2 cm, only the corner's last mesh cell did). Hence the small margin: the tcp only has
+    to touch down there."""
     points = sample_inside(plan.flap_xy, spacing)
     if len(points):
         points = points[distance_to_boundary(plan.flap_xy, points) >= edge_inset]
+    if edge_inset <= 0.0:  # the tip too: a small flap may have no sample inside
+        points = np.vstack([plan.tip_xy[None], points.reshape(-1, 2)])
     if not len(points):
         return None
     places = plan.laid_back(points)
@@ -145,13 +152,15 @@ def find_fold(
     min_missing_fraction: float = 0.015,
     grasp_inset: float = 0.05,
     line_band: float = 0.04,
+    only: Collection[int] | None = None,
 ) -> FoldPlan | None:
     """The fold covering a hidden feature, or None when nothing looks folded.
 
     feature_xy: (k, 2) m, world, rows of hidden features ignored; rest_xy: (k, 2) m, each
     feature in the cloth frame (origin at the centre, x along `cloth_size[0]`); outline_xy /
     area_m2: the perceived region. Needs two visible features and a region at least
-    `min_missing_fraction` of the cloth's area smaller than the spread cloth.
+    `min_missing_fraction` of the cloth's area smaller than the spread cloth. `only`: the
+    feature ids to look under (default: every hidden one).
     """
     visible = np.asarray(visible, dtype=bool)
     flat_area = float(cloth_size[0] * cloth_size[1])
@@ -161,6 +170,8 @@ def find_fold(
         return None
     half = 0.5 * np.asarray(cloth_size, dtype=float)
     best: FoldPlan | None = None
+    if only is not None:
+        hidden = np.array([i for i in hidden if int(feature_ids[i]) in only], dtype=int)
     for index in hidden:
         # the cloth corner nearest the hidden feature, in the cloth frame
         corner_rest = np.sign(rest_xy[index]) * half

@@ -95,15 +95,38 @@ def test_the_flap_is_grasped_as_far_from_the_fold_line_as_a_stop_reaches():
     for reach, tip_reached in ((0.9, True), (0.62, False)):
         stops = stops_around_table(keep_out, arm_base, reach=reach)
         stop, grasp, place = flap_grasp(plan, stops)
-        assert stop.reaches(np.array([grasp, place]), 0.05).all()
+        assert stop.reaches(np.array([grasp, place]), 0.02).all()
         np.testing.assert_allclose(place, plan.laid_back(grasp))
         height = float(plan.line_distance(grasp[None])[0])
         tip_height = float(plan.line_distance(plan.tip_xy[None])[0])
-        # a long arm grasps near the tip; a short one as far out as it reaches
+        # a long arm grasps the tip itself (nothing left to hang from the grasp and land
+        # turned under); a short one as far out as it reaches
+        assert np.array_equal(grasp, plan.tip_xy) == tip_reached
         assert (height > tip_height - 0.05) == tip_reached
         assert height > 0.03
     far = stops_around_table(keep_out, arm_base, reach=0.3)
     assert flap_grasp(plan, far) is None
+
+
+def test_the_end_of_a_flap_left_folded_is_found_at_its_corner_alone_and_grasped_at_its_tip():
+    leg = 0.05  # one mesh cell of the shipped scenes: no sample of a 2 cm grid inside it
+    outline = folded_outline(leg)
+    visible = np.array([True, True, True, False])
+    area = SIZE[0] * SIZE[1] - 0.5 * leg * leg
+    # less than the 1.5 % a fold must lack to be looked for at first
+    assert find_fold(IDS, visible, REST, REST, SIZE, outline, area) is None
+    plan = find_fold(IDS, visible, REST, REST, SIZE, outline, area,
+                     min_missing_fraction=0.0005, only=[4])  # fmt: skip
+    assert plan is not None and plan.feature == 4
+    assert find_fold(IDS, visible, REST, REST, SIZE, outline, area,
+                     min_missing_fraction=0.0005, only=[1, 2]) is None  # fmt: skip
+    table = TableTop(centre_xy=(0.0, 0.0), yaw=0.0, size_xy=(2.6, 1.15), top_height=0.28)
+    keep_out = BaseKeepOut(table, safe_distance=0.1, footprint_radius=0.25)
+    stops = stops_around_table(keep_out, np.array([0.12, 0.0, 0.45]), reach=0.62)
+    stop, grasp, place = flap_grasp(plan, stops)
+    assert stop.reaches(np.array([grasp, place]), 0.02).all()
+    np.testing.assert_allclose(grasp, plan.tip_xy)
+    np.testing.assert_allclose(place, plan.corner_xy, atol=0.01)
 
 
 def test_a_fold_beyond_reach_is_pulled_towards_a_stop_first():
