@@ -48,3 +48,15 @@ def test_a_folded_corner_is_laid_back_and_then_the_cloth_spread(run):
     assert summary["status"] == "SUCCESS", (summary["error"], messages)
     assert summary["max_feature_error_m"] <= 0.03
     assert summary["coverage"] >= 0.95
+
+
+def test_the_shipped_folded_corner_is_laid_back_and_its_marker_seen_by_the_camera(run):
+    # camera features: the marker faces down until the flap is laid back tip and all (the
+    # first pass grasps 2 cm short of the tip, out of reach; the end left folded gets a
+    # pass of its own)
+    summary = run("spread_any_cloth.xml", "folded_corner.yaml", features="camera")
+    messages = [m for _, m in summary["events"]]
+    assert sum(m.startswith("unfold: feature 4") for m in messages) >= 1
+    assert summary["status"] == "SUCCESS", (summary["error"], messages)
+    assert summary["max_feature_error_m"] <= 0.03
+    assert summary["coverage"] >= 0.95
