@@ -72,13 +72,15 @@ class PathReference:
         goal: np.ndarray,
         waypoints: list[np.ndarray],
         approach_xy: np.ndarray | None,
+        *,
+        straight_in: bool = False,
     ) -> None:
         self.settings = settings
         self.keep_out = keep_out
         self.goal = np.asarray(goal, dtype=float)  # x, y (m), yaw (rad)
         self.waypoints = [np.asarray(w, dtype=float) for w in waypoints]
         self.approach = approach_xy  # start of the straight final approach until reached
-        self.on_final_approach = False  # heading straight at the goal (non-holonomic)
+        self.on_final_approach = straight_in  # heading straight at the goal (non-holonomic)
         self._arriving = False  # at the goal position, turning to the goal yaw
         self._previous = np.asarray(start_xy, dtype=float)  # path point before waypoints[0]
         steps = np.arange(1, settings.horizon_steps + 1) * settings.dt  # s

@@ -311,7 +311,13 @@ class BaseMpc:
                     f"the straight final approach to goal {np.round(goal, 3).tolist()} crosses "
                     "the keep-out region: turn the goal yaw to face the table"
                 )
-            if waypoints is None:
+            if waypoints is None and escape is None and self._short_hop(start, goal):
+                # A stop beside the one the base stands at: straight at it, turning in place
+                # at both ends. Routed through the approach point (up to approach_distance
+                # back), the base got there sideways and the plan stopped short of it: a fixed
+                # point (a stop 5 cm along the table's side, normal-s10 with the Husky).
+                approach, path = None, []
+            elif waypoints is None:
                 # Route to the approach point, then straight in.
                 path = plan_waypoints_around_table(
                     origin,
@@ -333,7 +339,9 @@ class BaseMpc:
             approach_distance=s.approach_distance,
             arrival_radius=0.5 * s.goal_position_tolerance,
         )
-        self._plan = PathReference(carrot, self.keep_out, start[:2], goal, path, approach)
+        self._plan = PathReference(carrot, self.keep_out, start[:2], goal, path, approach,
+                                   straight_in=self.settings.heading_follows_path and
+                                   approach is None)  # fmt: skip
         self._previous_positions = None
         self._previous_yaws = None
         return list(path)
@@ -346,6 +354,11 @@ class BaseMpc:
         if depth <= 0.0:
             return None
         return point_xy + (depth + 0.5 * self.settings.waypoint_clearance) * normal
+
+    def _short_hop(self, start: np.ndarray, goal: np.ndarray) -> bool:
+        """The goal within `approach_distance` of the start (m), the straight way clear."""
+        near = float(np.linalg.norm(goal[:2] - start[:2])) <= self.settings.approach_distance
+        return near and not segment_enters_rectangle(start[:2], goal[:2], self.keep_out, -1e-6)
 
     def _check_standing_point(self, point_xy: np.ndarray, what: str) -> None:
         clearance = float(self.keep_out.clearance(point_xy))
