@@ -16,7 +16,8 @@ class FindFoldedCorner(TaskNode, SyncActionNode):
     where to grasp the flap (its top layer) and where to lay that point (its mirror image
     in the fold line), or, when the flap lies beyond reach, a drag of the cloth under it
     towards a standing pose. A pass that stops short of the tip lays back part of the flap;
-    the next one reaches further.
+    the next one reaches further, and the end left folded, however small, is grasped at its
+    tip while its feature stays hidden.
 
     FAILURE when nothing looks folded, or when the fold cannot be handled (its passes used
     up, or out of reach: told once as an event), so that spreading goes on.

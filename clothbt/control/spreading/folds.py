@@ -17,7 +17,9 @@ turns over about the line: the further from the line it grasps, the more of the 
 turns; `flap_grasp` picks the point furthest from the line that one standing stop reaches
 together with its mirror image. A flap grasped short of its tip is laid back in part: the
 fold is then smaller and nearer its corner, and the next pass grasps further (measured on
-the simulated cloth: two passes of 7 cm lay back a 30 cm fold). When no stop reaches far
+the simulated cloth: two passes of 7 cm lay back a 30 cm fold); an end left folded that
+lacks less than a fold must is looked for at its corner alone (`find_fold(only=...)`, with
+a smaller `min_missing_fraction`), and grasped at its tip. When no stop reaches far
 enough into the flap, `pull_fold_into_reach` drags the cloth, flap and all, towards a stop
 first.
 """
