@@ -95,18 +95,23 @@ def test_nothing_to_do_is_said_with_the_reason(scene_file):
         choose_grasp(ctx, ctx.observe(), ctx.cloth.cloth())
 
 
-def test_a_folded_corner_is_laid_back_from_a_stop_that_reaches_it(scene_file):
-    ctx = fake_task_context(scene=scene_file)
-    # the (+x, -y) corner folded over along a line 0.2 m from it along both edges
+def folded_corner(ctx, leg):
+    """The cloth with its (+x, -y) corner folded over along a line `leg` m from it along
+    both edges, feature 4's marker under it; returns the corner (x, y) m."""
     hx, hy, cy = SIZE[0] / 2, SIZE[1] / 2, -0.1
-    outline = [[-hx, cy - hy], [hx - 0.2, cy - hy], [hx, cy - hy + 0.2], [hx, cy + hy],
+    outline = [[-hx, cy - hy], [hx - leg, cy - hy], [hx, cy - hy + leg], [hx, cy + hy],
                [-hx, cy + hy]]  # fmt: skip
     ctx.cloth = Cloth(outline)
     ctx.features.hide(4)
+    return np.array([hx, cy - hy])
+
+
+def test_a_folded_corner_is_laid_back_from_a_stop_that_reaches_it(scene_file):
+    ctx = fake_task_context(scene=scene_file)
+    corner = folded_corner(ctx, 0.2)
     action = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
     assert action is not None and action.fold.feature == 4 and not action.pull
     assert action.stop.reaches(np.array([action.grasp_xy, action.place_xy]), 0.02).all()
-    corner = np.array([hx, cy - hy])
     assert np.linalg.norm(action.place_xy - corner) < np.linalg.norm(action.grasp_xy - corner)
     assert action.lift >= 0.05
     assert ctx.spreading.unfold_passes == {4: 1}
@@ -122,18 +127,13 @@ def test_a_folded_corner_is_laid_back_from_a_stop_that_reaches_it(scene_file):
 
 def test_the_end_of_a_flap_left_folded_gets_a_pass_of_its_own_after_a_lay_back(scene_file):
     ctx = fake_task_context(scene=scene_file)
-    # one 5 cm mesh cell of the (+x, -y) corner left folded: less than a fold must lack
-    hx, hy, cy = SIZE[0] / 2, SIZE[1] / 2, -0.1
-    outline = [[-hx, cy - hy], [hx - 0.05, cy - hy], [hx, cy - hy + 0.05], [hx, cy + hy],
-               [-hx, cy + hy]]  # fmt: skip
-    ctx.cloth = Cloth(outline)
-    ctx.features.hide(4)
+    corner = folded_corner(ctx, 0.05)  # one 5 cm mesh cell: less than a fold must lack
     assert choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth()) is None  # no pass yet
     ctx.spreading.unfold_passes[4] = 1  # a lay-back pass at feature 4 grasped short of the tip
     action = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
     assert action is not None and action.fold.feature == 4 and not action.pull
     np.testing.assert_allclose(action.grasp_xy, action.fold.tip_xy)  # the tip itself
-    np.testing.assert_allclose(action.place_xy, [hx, cy - hy], atol=0.01)  # to the corner
+    np.testing.assert_allclose(action.place_xy, corner, atol=0.01)  # to the corner
     assert ctx.spreading.unfold_passes == {4: 2}
 
 
