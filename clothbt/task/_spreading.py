@@ -11,6 +11,8 @@ row achieved nothing. The pure geometry is `clothbt.control.spreading`'s.
 
 from __future__ import annotations
 
+import functools
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -208,8 +210,16 @@ def choose_unfold(
             task.log.event(now, f"unfold: feature {fold.feature} still folded under after "
                            f"{passes} passes; spreading the rest")  # fmt: skip
         return None
+    if not task.table.contains_xy(fold.corner_xy[None])[0]:
+        # the cloth hangs over the table's edge there (the camera sees the region on the
+        # table top only): laying that "flap back" would drag the cloth off the table
+        if memory.report_once(f"edge {fold.feature}"):
+            task.log.event(now, f"unfold: feature {fold.feature} is not seen, but its "
+                           "corner would lie beyond the table's edge: not a fold; spreading "
+                           "the rest")  # fmt: skip
+        return None
     stops = memory.stops(task)
-    action = _lay_back(fold, stops)
+    action = _lay_back(task, fold, stops)
     if action is None:
         action = _pull_nearer(task, fold, stops, cloth)
     if action is None:
@@ -226,10 +236,15 @@ def choose_unfold(
     return action
 
 
-def _lay_back(fold: FoldPlan, stops: list[StandingStop]) -> UnfoldAction | None:
+def _on_table_top(task: TaskContext) -> Callable[[np.ndarray], np.ndarray]:
+    """bool per world xy point: 2 cm or more inside the table top's edge."""
+    return functools.partial(task.table.contains_xy, grow=-0.02)
+
+
+def _lay_back(task: TaskContext, fold: FoldPlan, stops: list[StandingStop]) -> UnfoldAction | None:
     from ..control.spreading import flap_grasp, lift_for
 
-    chosen = flap_grasp(fold, stops)
+    chosen = flap_grasp(fold, stops, place_allowed=_on_table_top(task))
     if chosen is None:
         return None
     stop, grasp, place = chosen
@@ -246,10 +261,7 @@ def _pull_nearer(
 ) -> UnfoldAction | None:
     from ..control.spreading import pull_fold_into_reach
 
-    def on_table(points: np.ndarray) -> np.ndarray:
-        return task.table.contains_xy(points, grow=-0.02)
-
-    chosen = pull_fold_into_reach(fold, stops, cloth.outline_xy, on_table,
+    chosen = pull_fold_into_reach(fold, stops, cloth.outline_xy, _on_table_top(task),
                                   model=task.spreading.model)  # fmt: skip
     if chosen is None:
         return None

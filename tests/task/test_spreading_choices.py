@@ -137,6 +137,39 @@ def test_the_end_of_a_flap_left_folded_gets_a_pass_of_its_own_after_a_lay_back(s
     assert ctx.spreading.unfold_passes == {4: 2}
 
 
+def clipped_at(polygon, x_max):
+    """The convex polygon's part with x <= x_max (m)."""
+    out = []
+    for a, b in zip(polygon, np.roll(polygon, -1, axis=0), strict=True):
+        if a[0] <= x_max:
+            out.append(a)
+        if (a[0] - x_max) * (b[0] - x_max) < 0.0:
+            out.append(a + (b - a) * (x_max - a[0]) / (b[0] - a[0]))
+    return np.array(out)
+
+
+def test_a_cloth_hanging_over_the_edge_is_no_fold_to_lay_back(scene_file):
+    # slid 0.4 m towards +x and turned 25 degrees: its corner at feature 4 hangs over the
+    # table's edge (x = 0.8 m), the marker is not seen, and the region the camera sees on
+    # the table top is cut there like a fold (normal-s15 of the sweep: "laying it back"
+    # dragged the cloth off the table)
+    ctx = fake_task_context(scene=scene_file)
+    yaw, centre, shift = np.radians(25.0), np.array([0.0, -0.1]), np.array([0.4, 0.0])
+    turn = np.array([[np.cos(yaw), -np.sin(yaw)], [np.sin(yaw), np.cos(yaw)]])
+    for fid, target in ctx.targets.items():
+        x, y = turn @ (np.asarray(target[:2]) - centre) + centre + shift
+        ctx.features.move(fid, (x, y, HEIGHT))
+    spread = (np.array(rectangle(0.0, -0.1, *SIZE)) - centre) @ turn.T + centre + shift
+    ctx.cloth = Cloth(clipped_at(spread, 0.8))
+    ctx.features.hide(4)
+    assert choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth()) is None
+    assert choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth()) is None
+    said = [m for _, m in ctx.log.events if "beyond the table's edge" in m]
+    assert said == ["unfold: feature 4 is not seen, but its corner would lie beyond the "
+                    "table's edge: not a fold; spreading the rest"]  # fmt: skip
+    assert ctx.spreading.unfold_passes == {}
+
+
 def test_a_marker_no_longer_seen_on_a_flat_cloth_is_grasped_where_it_was_last_seen(scene_file):
     # every feature seen is home and the outline shows no fold, but marker 3 went unseen (a
     # crease): the cloth cannot be confirmed spread, so the robot grasps it there; after

@@ -129,6 +129,29 @@ def test_the_end_of_a_flap_left_folded_is_found_at_its_corner_alone_and_grasped_
     np.testing.assert_allclose(place, plan.corner_xy, atol=0.01)
 
 
+def test_no_flap_is_laid_back_beyond_the_table_top():
+    # a cloth hanging over the table's +x edge looks like a fold to the camera: its corner
+    # would unfold beyond the table, and carrying the cloth there drags it off
+    outline = folded_outline(0.3)
+    visible = np.array([True, True, True, False])
+    plan = find_fold(IDS, visible, REST, REST, SIZE, outline, SIZE[0] * SIZE[1] - 0.045)
+    stops = stops_around_table(
+        BaseKeepOut(TableTop(centre_xy=(0.0, 0.0), yaw=0.0, size_xy=(2.6, 1.15),
+                             top_height=0.28), safe_distance=0.1, footprint_radius=0.25),
+        np.array([0.12, 0.0, 0.45]), reach=0.9,
+    )  # fmt: skip
+    short = TableTop(centre_xy=(-0.1, 0.0), yaw=0.0, size_xy=(2.2, 1.15), top_height=0.28)
+
+    def on_short_table(points):
+        return short.contains_xy(points, grow=-0.02)
+
+    _, grasp, place = flap_grasp(plan, stops, place_allowed=on_short_table)
+    assert on_short_table(place[None])[0]  # only the part of the flap that lands on it
+    assert np.linalg.norm(grasp - plan.tip_xy) > 0.05
+    nowhere = flap_grasp(plan, stops, place_allowed=lambda p: np.zeros(len(p), dtype=bool))
+    assert nowhere is None
+
+
 def test_a_fold_beyond_reach_is_pulled_towards_a_stop_first():
     leg = 0.3
     outline = folded_outline(leg)
