@@ -236,15 +236,16 @@ def choose_unfold(
     return action
 
 
-def _on_table_top(task: TaskContext) -> Callable[[np.ndarray], np.ndarray]:
-    """bool per world xy point: 2 cm or more inside the table top's edge."""
-    return functools.partial(task.table.contains_xy, grow=-0.02)
+def _on_table_top(task: TaskContext, inset: float) -> Callable[[np.ndarray], np.ndarray]:
+    """bool per world xy point: `inset` m or more inside the table top's edge."""
+    return functools.partial(task.table.contains_xy, grow=-inset)
 
 
 def _lay_back(task: TaskContext, fold: FoldPlan, stops: list[StandingStop]) -> UnfoldAction | None:
     from ..control.spreading import flap_grasp, lift_for
 
-    chosen = flap_grasp(fold, stops, place_allowed=_on_table_top(task))
+    # where the corner belongs, which may be at the table's edge
+    chosen = flap_grasp(fold, stops, place_allowed=_on_table_top(task, 0.0))
     if chosen is None:
         return None
     stop, grasp, place = chosen
@@ -261,7 +262,7 @@ def _pull_nearer(
 ) -> UnfoldAction | None:
     from ..control.spreading import pull_fold_into_reach
 
-    chosen = pull_fold_into_reach(fold, stops, cloth.outline_xy, _on_table_top(task),
+    chosen = pull_fold_into_reach(fold, stops, cloth.outline_xy, _on_table_top(task, 0.02),
                                   model=task.spreading.model)  # fmt: skip
     if chosen is None:
         return None
