@@ -56,7 +56,8 @@ def test_the_shipped_folded_corner_is_laid_back_and_its_marker_seen_by_the_camer
     # pass of its own)
     summary = run("spread_any_cloth.xml", "folded_corner.yaml", features="camera")
     messages = [m for _, m in summary["events"]]
-    assert sum(m.startswith("unfold: feature 4") for m in messages) >= 1
+    passes = [m for m in messages if m.startswith("unfold: feature 4 is folded under")]
+    assert len(passes) >= 2, messages  # the flap, then the end of it left folded
     assert summary["status"] == "SUCCESS", (summary["error"], messages)
     assert summary["max_feature_error_m"] <= 0.03
     assert summary["coverage"] >= 0.95

@@ -43,6 +43,21 @@ def _start(tmp_path, sleep_ms: int, first_seed: int):
     return command, sweep, out
 
 
+def _wait_for_a_run_in_its_tree(out, timeout: float = 120.0) -> None:
+    """Until a run without a result has begun ticking its tree (its transitions.jsonl has
+    a line). A fixed wait raced the next runs' set-up on a loaded CI machine: all of them
+    were still building their worlds, finished in full, and none was left in flight."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        done = set(read_results(out))
+        for folder in (out / "runs").iterdir():
+            log = folder / "transitions.jsonl"
+            if folder.name not in done and log.is_file() and log.stat().st_size > 0:
+                return
+        time.sleep(0.1)
+    raise AssertionError(f"no run began its tree within {timeout:g} s")
+
+
 def _output(sweep: subprocess.Popen, timeout: float) -> str:
     try:
         output, _ = sweep.communicate(timeout=timeout)
@@ -80,7 +95,7 @@ def test_sigterm_stops_in_order_keeps_results_and_completes_every_folder(tmp_pat
     """SIGTERM to the sweep's process alone (kill, a batch scheduler): the runs in flight
     stop in order, each folder ends with its summary, finished results stay, exit 143."""
     command, sweep, out = _start(tmp_path, 6000, 40)
-    time.sleep(1.5)  # the next runs are in their trees
+    _wait_for_a_run_in_its_tree(out)  # stopped before its tree, a run may just go on
     sweep.send_signal(signal.SIGTERM)  # the sweep's process only: its workers get nothing
     output = _output(sweep, 240)
     assert sweep.returncode == 143, output
