@@ -14,18 +14,10 @@ from clothbt.config import load_robot, load_scene
 from clothbt.control import TableTop
 from clothbt.control.mpc import BaseKeepOut, BaseMpc, footprint_radius, mpc_settings_for_base
 
+from ._base_walks import CONTROL_PERIOD, pose_beside, walk
+
 ROOT = Path(__file__).resolve().parents[2]
-CONTROL_PERIOD = 1.0 / 30.0  # s, the nodes' tick
-
-
-def _stop(keep_out: BaseKeepOut, along: float) -> np.ndarray:
-    """A standing pose facing the table's -y side, `along` m from its middle, 2 cm beyond
-    the keep-out region (as stops_around_table places them)."""
-    table = keep_out.table
-    local = np.array([along, -(table.half_size_xy[1] + keep_out.margin + 0.02)])
-    xy = np.asarray(table.centre_xy) + table.rotation_table_to_world @ local
-    inward = table.rotation_table_to_world[:, 1]
-    return np.array([xy[0], xy[1], math.atan2(inward[1], inward[0])])
+MAX_WALK_TIME = 20.0  # s of simulated time per hop
 
 
 @pytest.mark.parametrize("robot_name", ["a1_gluon", "husky_xarm6"])
@@ -37,20 +29,16 @@ def test_a_short_hop_along_the_side_arrives(robot_name, hop, yaw):
     table = TableTop.from_config(scene.table.model_copy(update={"yaw": yaw}))
     keep_out = BaseKeepOut(table, scene.safe_distance, footprint_radius(base, facing_table=True))
     mpc = BaseMpc(keep_out, mpc_settings_for_base(base, control_period=CONTROL_PERIOD))
-    start, goal = _stop(keep_out, 0.0), _stop(keep_out, hop)
-    mpc.set_goal(start, goal)
-    pose, velocity = start.copy(), np.zeros(3)
-    positions = [pose[:2].copy()]
-    for _ in range(round(20.0 / CONTROL_PERIOD)):
-        result = mpc.solve(pose, velocity)
-        assert result.ok, result.status
-        if result.goal_reached:
-            break
-        velocity = result.velocity
-        pose = pose + CONTROL_PERIOD * velocity
-        positions.append(pose[:2].copy())
-    else:
-        pytest.fail(f"stuck at {np.round(pose, 3).tolist()} on the way to {np.round(goal, 3)}")
+    # the -y side, stops 2 cm beyond the keep-out region (as stops_around_table places them)
+    half_length = table.half_size_xy[0]
+    start, goal = (
+        pose_beside(keep_out, 3, 0.0, 0.02),
+        pose_beside(keep_out, 3, hop / half_length, 0.02),
+    )
+    pose, positions, arrival_time, _ = walk(mpc, start, goal, MAX_WALK_TIME)
+    assert arrival_time is not None, (
+        f"stuck at {np.round(pose, 3).tolist()}, goal {np.round(goal, 3)}"
+    )
     assert np.linalg.norm(pose[:2] - goal[:2]) <= 0.02
     assert abs(math.degrees(math.remainder(pose[2] - goal[2], 2.0 * math.pi))) < 3.0
-    assert keep_out.clearance(np.array(positions)).min() >= -1e-6  # never into the keep-out
+    assert keep_out.clearance(positions).min() >= -1e-6  # never into the keep-out
