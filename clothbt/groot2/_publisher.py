@@ -231,8 +231,8 @@ class Groot2Publisher:
         self._hooks.enable_all(False)
         return []
 
-    def _update_wanted(self) -> None:
-        want = self._peers > 0 or self._board.recording
+    def _update_wanted(self, peers: int | None = None) -> None:
+        want = (self._peers if peers is None else peers) > 0 or self._board.recording
         if want != self._want_observing:
             self._want_observing = want
             self._hooks.run_in_tick(self._sync_observing)
@@ -275,16 +275,20 @@ class Groot2Publisher:
         return max(int(left * 1000) + 1, 1)
 
     def _peer_event(self, monitor: zmq.Socket) -> None:
+        peers = self._peers
         while True:
             try:
                 event = recv_monitor_message(monitor, zmq.NOBLOCK)
             except zmq.Again:
                 break
             if event["event"] == zmq.EVENT_ACCEPTED:
-                self._peers += 1
+                peers += 1
             elif event["event"] == zmq.EVENT_DISCONNECTED:
-                self._peers = max(self._peers - 1, 0)
-        self._update_wanted()
+                peers = max(peers - 1, 0)
+        # The observer's change is queued before `clients` shows the new count: whoever
+        # sees the count change and then ticks finds the observer attached or gone.
+        self._update_wanted(peers)
+        time.sleep(0.3); self._peers = peers
 
     def _check_heartbeat(self) -> None:
         # BT.CPP: no request for max_heartbeat_delay -> every hook disabled (a paused tick
