@@ -288,7 +288,7 @@ class Groot2Publisher:
         # The observer's change is queued before `clients` shows the new count: whoever
         # sees the count change and then ticks finds the observer attached or gone.
         self._update_wanted(peers)
-        time.sleep(0.3); self._peers = peers
+        self._peers = peers
 
     def _check_heartbeat(self) -> None:
         # BT.CPP: no request for max_heartbeat_delay -> every hook disabled (a paused tick
