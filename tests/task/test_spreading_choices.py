@@ -9,6 +9,7 @@ import pytest
 import yaml
 
 from clothbt.adapters import ClothObservation
+from clothbt.control.spreading.polygon import contains
 from clothbt.task import NothingToFix, choose_grasp, choose_unfold
 from clothbt.testing import fake_task_context
 
@@ -34,15 +35,19 @@ class Cloth:
 def scene_file(tmp_path):
     """A 1.0 x 0.4 m cloth spread at (0, -0.1) on a 1.6 x 0.8 m table; the robot starts in
     front of the -y side."""
+    return write_scene(tmp_path)
+
+
+def write_scene(tmp_path, table=(1.6, 0.8), cloth_y=-0.1):
     scene = {
-        "table": {"size": [1.6, 0.8], "height": HEIGHT},
+        "table": {"size": list(table), "height": HEIGHT},
         "cloth": {"size": list(SIZE), "resolution": [11, 5], "mass": 0.3,
-                  "pose": {"position": [0.0, -0.1]}},
+                  "pose": {"position": [0.0, cloth_y]}},
         "features": [{"id": i, "uv": list(uv), "marker": i} for i, uv in UV.items()],
         "tolerance": 0.03,
         "camera": {"position": [0, 0, 2], "look_at": [0, 0, HEIGHT], "fov_deg": 60,
                    "resolution": [640, 480], "rate_hz": 30},
-        "robot_start": {"position": [0.0, -0.8], "yaw": 1.5708},
+        "robot_start": {"position": [0.0, -table[1] / 2 - 0.4], "yaw": 1.5708},
         "safe_distance": 0.1, "max_time": 60,
     }  # fmt: skip
     path = tmp_path / "scene.yaml"
@@ -95,10 +100,10 @@ def test_nothing_to_do_is_said_with_the_reason(scene_file):
         choose_grasp(ctx, ctx.observe(), ctx.cloth.cloth())
 
 
-def folded_corner(ctx, leg):
-    """The cloth with its (+x, -y) corner folded over along a line `leg` m from it along
-    both edges, feature 4's marker under it; returns the corner (x, y) m."""
-    hx, hy, cy = SIZE[0] / 2, SIZE[1] / 2, -0.1
+def folded_corner(ctx, leg, cy=-0.1):
+    """The cloth (centred at (0, cy) m) with its (+x, -y) corner folded over along a line
+    `leg` m from it along both edges, feature 4's marker under it; returns the corner."""
+    hx, hy = SIZE[0] / 2, SIZE[1] / 2
     outline = [[-hx, cy - hy], [hx - leg, cy - hy], [hx, cy - hy + leg], [hx, cy + hy],
                [-hx, cy + hy]]  # fmt: skip
     ctx.cloth = Cloth(outline)
@@ -135,6 +140,22 @@ def test_the_end_of_a_flap_left_folded_gets_a_pass_of_its_own_after_a_lay_back(s
     np.testing.assert_allclose(action.grasp_xy, action.fold.tip_xy)  # the tip itself
     np.testing.assert_allclose(action.place_xy, corner, atol=0.01)  # to the corner
     assert ctx.spreading.unfold_passes == {4: 2}
+
+
+def test_a_fold_beyond_reach_is_first_pulled_nearer_by_the_cloth_under_it(tmp_path):
+    # a 1.0 m deep table with the cloth 0.1 m beyond its middle: no stop reaches 4 cm into
+    # the flap (hard-s2 of the sweep with the Husky's shorter arm)
+    ctx = fake_task_context(scene=write_scene(tmp_path, table=(1.6, 1.0), cloth_y=0.1))
+    folded_corner(ctx, 0.2, cy=0.1)
+    action = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
+    assert action is not None and action.fold.feature == 4 and action.pull
+    assert action.stop.reaches(np.array([action.grasp_xy, action.place_xy]), 0.02).all()
+    assert ctx.cloth.cloth().contains(action.grasp_xy[None])[0]
+    assert not contains(action.fold.flap_xy, action.grasp_xy[None])[0]  # the cloth under it
+    drag, to_base = action.place_xy - action.grasp_xy, action.stop.arm_base_xy - action.grasp_xy
+    assert drag @ to_base > 0.99 * np.linalg.norm(drag) * np.linalg.norm(to_base)
+    assert 0.02 < np.linalg.norm(drag) <= 0.35
+    assert ctx.spreading.unfold_passes == {4: 1}
 
 
 def clipped_at(polygon, x_max):

@@ -21,7 +21,9 @@ the simulated cloth: two passes of 7 cm lay back a 30 cm fold); an end left fold
 lacks less than a fold must is looked for at its corner alone (`find_fold(only=...)`, with
 a smaller `min_missing_fraction`), and grasped at its tip. When no stop reaches far
 enough into the flap, `pull_fold_into_reach` drags the cloth, flap and all, towards a stop
-first.
+first: the shortest drag of any cloth point in reach that the follow model predicts brings
+a flap point 8 cm from the line into reach, where some other stop can pull the cloth back
+after (a short arm on a deep table: hard-s2 with the Husky).
 """
 
 from __future__ import annotations
@@ -262,54 +264,89 @@ def pull_fold_into_reach(
     inside_table: Callable[[np.ndarray], np.ndarray],
     *,
     model: FollowModel | None = None,
-    reach_margin: float = 0.05,
+    reach_margin: float = 0.02,
     spacing: float = 0.03,
-    want: float = 0.12,
+    want: float = 0.08,
+    max_drag: float = 0.35,
 ) -> tuple[StandingStop, np.ndarray, np.ndarray] | None:
-    """(stop, grasp_xy, drag_xy): a drag of the cloth (not the flap) that brings the flap
-    towards a stop's arm base, so that a point `want` m from the fold line (or the tip)
-    comes within reach; None when no drag is predicted to. The grasp lies between the flap
-    and the stop's arm base (the flap, behind the pull, follows in tension); the drag ends
-    in reach and keeps the perceived outline on the table top (`inside_table(points)` ->
-    bool per point) as the follow model predicts it."""
+    """(stop, grasp_xy, drag_xy): the shortest drag of the cloth (not the flap) towards a
+    stop's arm base after which that stop reaches a flap point `want` m from the fold line
+    (or short of the tip) and where it is laid back, as the follow model predicts; None
+    when no stop reaches them already and no drag of at most `max_drag` m is predicted to
+    bring them into reach. The grasp is any cloth point the stop reaches (`reach_margin`
+    inside, 2 cm inside the outline): the flap, lying on the cloth, slides with it. The
+    drag keeps the perceived outline and the corner's unfolded place on the table top
+    (`inside_table(points)` -> bool per point), and leaves cloth that some stop reaches to
+    pull it back after (against the drag, within 60 degrees)."""
     model = model or FollowModel()
-    samples = sample_inside(outline_xy, spacing)
-    if len(samples):
-        on_flap = contains(plan.flap_xy, samples)
-        samples = samples[~on_flap & (distance_to_boundary(outline_xy, samples) >= 0.02)]
-    if not len(samples):
-        return None
     tip_height = float(plan.line_distance(plan.tip_xy[None])[0])
     normal = (plan.tip_xy - plan.laid_back(plan.tip_xy)) / max(2.0 * tip_height, 1e-9)
-    middle = plan.fold_point_xy
-    goal_height = min(want, tip_height - 0.02)
-    goal = middle + goal_height * normal  # the flap point that must come into reach
-    if any(stop.reaches(goal[None], reach_margin)[0] for stop in stops):
+    goal = plan.fold_point_xy + min(want, tip_height - 0.02) * normal
+    needed = np.array([goal, plan.laid_back(goal)])  # the flap point and its place
+    if any(stop.reaches(needed, reach_margin).all() for stop in stops):
         return None  # some stop reaches it already: no pull needed
+    grid = sample_inside(outline_xy, spacing)
     best: tuple[float, StandingStop, np.ndarray, np.ndarray] | None = None
     for stop in stops:
-        to_base = stop.arm_base_xy - goal
-        distance = float(np.linalg.norm(to_base))
-        needed = distance - (stop.reach_xy - reach_margin)
-        if needed > 0.35:
-            continue  # too far to pull from here
-        direction = to_base / distance
-        grasps = samples[stop.reaches(samples, reach_margin)]
-        if not len(grasps):
-            continue
-        # between the flap and the arm base: ahead of the goal along the pull
-        ahead = (grasps - goal) @ direction
-        grasps = grasps[(ahead > 0.05) & (ahead < 0.45)]
-        for grasp in grasps:
-            w = float(model.weights(goal[None], grasp, direction)[0])
-            length = needed / max(w, 1e-3)
-            end = grasp + length * direction
-            if w < 0.4 or not stop.reaches(end[None], reach_margin)[0]:
+        radius = stop.reach_xy - reach_margin
+        # the grid, and the edge of the reach: the cloth reached may be a strip narrower
+        # than the grid's spacing, and the furthest grasp there drags the flap best
+        angles = np.linspace(0.0, 2.0 * np.pi, max(int(2.0 * np.pi * radius / 0.01), 8),
+                             endpoint=False)  # fmt: skip
+        circle = np.stack([np.cos(angles), np.sin(angles)], axis=1)
+        rim = stop.arm_base_xy + (radius - 1e-3) * circle
+        samples = np.vstack([grid[stop.reaches(grid, reach_margin)].reshape(-1, 2), rim])
+        samples = samples[contains(outline_xy, samples) & ~contains(plan.flap_xy, samples)]
+        samples = samples[distance_to_boundary(outline_xy, samples) >= 0.02]
+        for grasp in samples:
+            to_base = stop.arm_base_xy - grasp
+            direction = to_base / max(float(np.linalg.norm(to_base)), 1e-9)
+            follow = model.weights(needed, grasp, direction)
+            length = max(_drag_into_disc(p, w * direction, stop.arm_base_xy, radius)
+                         for p, w in zip(needed, follow, strict=True))  # fmt: skip
+            if length > max_drag or (best is not None and length >= best[0]):
                 continue
-            moved = outline_xy + model.displacements(outline_xy, grasp, length * direction)
-            if not inside_table(moved).all():
+            drag = length * direction
+            moved = outline_xy + model.displacements(outline_xy, grasp, drag)
+            corner = plan.corner_xy + model.displacements(plan.corner_xy[None], grasp, drag)
+            if not inside_table(np.vstack([moved, corner])).all():
+                continue  # the cloth, or the corner once laid back, would leave the table
+            if not _pulled_back(moved, drag, stops, spacing):
                 continue
-            score = -length  # the shortest pull
-            if best is None or score > best[0]:
-                best = (score, stop, grasp.copy(), length * direction)
+            best = (length, stop, grasp.copy(), drag)
     return None if best is None else (best[1], best[2], best[3])
+
+
+def _pulled_back(outline_xy: np.ndarray, drag_xy: np.ndarray, stops: list[StandingStop],
+                 spacing: float, reach_margin: float = 0.04) -> bool:  # fmt: skip
+    """Whether some stop reaches the cloth (`outline_xy`, 2 cm inside it, `reach_margin`
+    inside the reach) to pull it back against `drag_xy`, within 60 degrees: pushing does
+    not move cloth, so a pull that no later pull undoes leaves the cloth where it cannot
+    be spread (a short arm on a deep table)."""
+    points = sample_inside(outline_xy, spacing)
+    if not len(points):
+        return False
+    points = points[distance_to_boundary(outline_xy, points) >= 0.02]
+    back = -np.asarray(drag_xy, dtype=float) / max(float(np.linalg.norm(drag_xy)), 1e-9)
+    for stop in stops:
+        near = points[stop.reaches(points, reach_margin)]
+        if not len(near):
+            continue
+        towards = stop.arm_base_xy - near
+        cosine = towards @ back / np.maximum(np.linalg.norm(towards, axis=1), 1e-9)
+        if np.any(cosine >= 0.5):
+            return True
+    return False
+
+
+def _drag_into_disc(point: np.ndarray, velocity: np.ndarray, centre: np.ndarray,
+                    radius: float) -> float:  # fmt: skip
+    """The least s >= 0 with |point + s velocity - centre| <= radius (inf if none)."""
+    p = np.asarray(point, dtype=float) - centre
+    if float(p @ p) <= radius * radius:
+        return 0.0
+    a, b, c = float(velocity @ velocity), float(p @ velocity), float(p @ p) - radius * radius
+    disc = b * b - a * c
+    if a < 1e-12 or disc < 0.0 or b >= 0.0:
+        return float("inf")
+    return (-b - disc**0.5) / a

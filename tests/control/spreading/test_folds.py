@@ -16,6 +16,7 @@ from clothbt.control.spreading.folds import (
     pull_fold_into_reach,
     rigid_fit,
 )
+from clothbt.control.spreading.follow import FollowModel
 from clothbt.control.spreading.polygon import contains
 from clothbt.control.spreading.stops import stops_around_table
 
@@ -152,24 +153,43 @@ def test_no_flap_is_laid_back_beyond_the_table_top():
     assert nowhere is None
 
 
-def test_a_fold_beyond_reach_is_pulled_towards_a_stop_first():
+@pytest.mark.parametrize("reach", [0.64, 0.6])
+def test_a_fold_beyond_reach_is_pulled_towards_a_stop_first(reach):
     leg = 0.3
     outline = folded_outline(leg)
     visible = np.array([True, True, True, False])
     plan = find_fold(IDS, visible, REST, REST, SIZE, outline, SIZE[0] * SIZE[1] - 0.045)
     table = TableTop(centre_xy=(0.0, 0.0), yaw=0.0, size_xy=(2.6, 1.15), top_height=0.28)
     keep_out = BaseKeepOut(table, safe_distance=0.1, footprint_radius=0.25)
-    stops = stops_around_table(keep_out, np.array([0.12, 0.0, 0.45]), reach=0.62)
+    stops = stops_around_table(keep_out, np.array([0.12, 0.0, 0.45]), reach=reach)
 
     def on_table(points):
         return table.contains_xy(points, grow=-0.02)
 
-    stop, grasp, drag = pull_fold_into_reach(plan, stops, outline, on_table)
-    assert stop.reaches(np.array([grasp, grasp + drag]), 0.05).all()
+    model = FollowModel()
+    stop, grasp, drag = pull_fold_into_reach(plan, stops, outline, on_table, model=model)
+    assert stop.reaches(np.array([grasp, grasp + drag]), 0.02).all()
     assert not contains(plan.flap_xy, grasp[None])[0]  # the cloth under, not the flap
-    # towards the arm base: the flap comes nearer (and is predicted to stay on the table)
-    assert drag @ (stop.arm_base_xy - plan.tip_xy) > 0.0
-    assert 0.02 < np.linalg.norm(drag) < 0.5
+    assert drag @ (stop.arm_base_xy - plan.tip_xy) > 0.0  # the flap comes nearer
+    assert 0.02 < np.linalg.norm(drag) <= 0.35
+    # as the model predicts it: the cloth stays on the table, and the stop then reaches a
+    # flap point 8 cm from the fold line together with where it is laid back
+    assert on_table(outline + model.displacements(outline, grasp, drag)).all()
+    height = _height(plan, plan.tip_xy)
+    normal = (plan.tip_xy - plan.laid_back(plan.tip_xy)) / (2.0 * height)
+    flap_point = plan.fold_point_xy + 0.08 * normal
+    needed = np.array([flap_point, plan.laid_back(flap_point)])
+    assert not stop.reaches(needed, 0.02).all()
+    assert stop.reaches(needed + model.displacements(needed, grasp, drag), 0.019).all()
+    # no drag that would pull the cloth off a table cut at its near edge, nor one that no
+    # stop could pull back (here, with the stops of one side only)
+    one_side = [s for s in stops if s.side == stop.side]
+    assert pull_fold_into_reach(plan, one_side, outline, on_table) is None
+    assert pull_fold_into_reach(plan, stops, outline, lambda p: np.zeros(len(p), bool)) is None
     # a robot that reaches the flap already needs no pull
     long_arm = stops_around_table(keep_out, np.array([0.12, 0.0, 0.45]), reach=1.2)
     assert pull_fold_into_reach(plan, long_arm, outline, on_table) is None
+
+
+def _height(plan, point):
+    return float(plan.line_distance(np.asarray(point)[None])[0])
