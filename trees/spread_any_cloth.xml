@@ -28,12 +28,14 @@
             <Fallback>
               <Sequence name="LayBackAFold">
                 <FindFoldedCorner standing_pose="{stand}" grasp_point="{grasp}"
-                                  place_point="{place}" lift="{lift}"/>
+                                  place_point="{place}" lift="{lift}"
+                                  max_cloth_motion="{still}"/>
                 <ForceSuccess>
                   <Sequence>
                     <SubTree ID="GraspFrom" stand="{stand}" grasp="{grasp}" check="-1"
                              ratio="0.0" contact="true"/>
-                    <CarryGraspedPoint place_point="{place}" lift="{lift}"/>
+                    <CarryGraspedPoint place_point="{place}" lift="{lift}"
+                                       max_cloth_motion="{still}"/>
                   </Sequence>
                 </ForceSuccess>
               </Sequence>

@@ -17,7 +17,12 @@ class CarryGraspedPoint(TaskNode, StatefulActionNode):
     rising to `lift` m half way and back down, at `speed`. Laying a folded flap back: the
     grasped point goes over the fold line to its mirror image and the flap turns over about
     the line; with a small lift, a drag along the table. SUCCESS on arrival; FAILURE when
-    the gripper loses the cloth or after `timeout` s."""
+    the gripper loses the cloth, after `timeout` s, or, with `max_cloth_motion` > 0, as
+    soon as a feature seen at the start has moved more than that: laying a flap back turns
+    the flap over and leaves the rest of the cloth where it lies, so a cloth that follows
+    is held below the flap (measured: hard-s1 with the A1, two passes dragged every seen
+    feature 7-29 cm and the cloth's end with them). The grasp point is then remembered
+    (`SpreadingMemory.dragging_grasps`) so that no later pass grasps there."""
 
     @classmethod
     def provided_ports(cls) -> list[PortInfo]:
@@ -26,7 +31,9 @@ class CarryGraspedPoint(TaskNode, StatefulActionNode):
             InputPort("lift", float, 0.05, "m, height of the arc above the straight line"),
             InputPort("speed", float, 0.06, "m/s, tcp speed along the arc"),
             InputPort("timeout", float, 30.0, "s"),
-        ]
+            InputPort("max_cloth_motion", float, 0.0,
+                      "m a feature seen at the start may move (0: no check)"),
+        ]  # fmt: skip
 
     def on_start(self) -> NodeStatus:
         self._motion = TcpMotion(self.task)
@@ -42,6 +49,11 @@ class CarryGraspedPoint(TaskNode, StatefulActionNode):
         ]
         self._speed = self.get_input("speed")
         self._deadline = self.clock.now() + self.get_input("timeout")
+        self._max_motion = float(self.get_input("max_cloth_motion"))
+        self._start_xy = start[:2].copy()
+        frame = self.task.observe()
+        self._seen = {int(i): xyz[:2].copy() for i, xyz, v in
+                      zip(frame.ids, frame.xyz, frame.visible, strict=True) if v}  # fmt: skip
         return NodeStatus.RUNNING
 
     def on_running(self) -> NodeStatus:
@@ -54,12 +66,33 @@ class CarryGraspedPoint(TaskNode, StatefulActionNode):
             self._motion.stop()
             task.log.event(self.clock.now(), "carry: timed out")
             return NodeStatus.FAILURE
+        moved = self._cloth_motion()
+        if moved is not None:
+            self._motion.stop()
+            feature, distance = moved
+            task.spreading.dragging_grasps.append(self._start_xy)
+            task.log.event(self.clock.now(), f"carry: feature {feature} moved {distance:.3f} m "
+                           "with the grasp: it holds the cloth, not the flap; stopped")  # fmt: skip
+            return NodeStatus.FAILURE
         last = len(self._path) == 1
         if self._motion.move_towards(self._path[0], self._speed, 0.004 if last else 0.015):
             self._path.pop(0)
             if not self._path:
                 return NodeStatus.SUCCESS
         return NodeStatus.RUNNING
+
+    def _cloth_motion(self) -> tuple[int, float] | None:
+        """(feature, m) of a feature seen at the start that moved more than allowed."""
+        if self._max_motion <= 0.0 or not self._seen:
+            return None
+        frame = self.task.observe()
+        for feature_id, xyz, visible in zip(frame.ids, frame.xyz, frame.visible, strict=True):
+            start = self._seen.get(int(feature_id))
+            if visible and start is not None:
+                distance = float(np.linalg.norm(xyz[:2] - start))
+                if distance > self._max_motion:
+                    return int(feature_id), distance
+        return None
 
     def on_halted(self) -> None:
         self.task.arm.stop()

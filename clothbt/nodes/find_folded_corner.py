@@ -31,6 +31,8 @@ class FindFoldedCorner(TaskNode, SyncActionNode):
             OutputPort("place_point", list[float],
                        description="x;y;z (m, world) to carry the grasped point to"),
             OutputPort("lift", float, description="m to lift it on the way"),
+            OutputPort("max_cloth_motion", float,
+                       description="m a seen feature may move meanwhile (0: no limit)"),
         ]  # fmt: skip
 
     def tick(self) -> NodeStatus:
@@ -43,6 +45,7 @@ class FindFoldedCorner(TaskNode, SyncActionNode):
         self.set_output("grasp_point", [*map(float, action.grasp_xy), height])
         self.set_output("place_point", [*map(float, action.place_xy), height])
         self.set_output("lift", float(action.lift))
+        self.set_output("max_cloth_motion", action.max_cloth_motion)
         what = "pull the cloth under it nearer" if action.pull else "lay the flap back"
         task.log.event(self.clock.now(), f"unfold: feature {action.fold.feature} is folded "
                        f"under; {what}: grasp {np.round(action.grasp_xy, 3).tolist()}, carry to "

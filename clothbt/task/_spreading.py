@@ -27,6 +27,8 @@ if TYPE_CHECKING:  # the control layer loads on first use: importing clothbt.tas
 
 MAX_UNFOLD_PASSES = 5  # per hidden feature: a fold laid back in part is smaller each pass
 MIN_FLAP_GRASP = 0.04  # m from the fold line: nearer, a pass lays back too little
+DRAGGING_RADIUS = 0.06  # m around a grasp whose carry dragged the cloth: not grasped again
+LAY_BACK_CLOTH_MOTION = 0.04  # m a seen feature may move while a flap is laid back
 RESIDUAL_FOLD = 0.0005  # of the cloth's area: the least the end of a flap left folded lacks
 
 
@@ -52,6 +54,12 @@ class UnfoldAction:
     place_xy: np.ndarray
     lift: float
     pull: bool
+
+    @property
+    def max_cloth_motion(self) -> float:
+        """m a seen feature may move during the carry (0: no limit): a pull drags the cloth
+        by design; a flap laid back leaves the rest of it in place."""
+        return 0.0 if self.pull else LAY_BACK_CLOTH_MOTION
 
 
 def feature_rest_xy(task: TaskContext, feature_ids: tuple[int, ...]) -> np.ndarray:
@@ -222,6 +230,11 @@ def choose_unfold(
     action = _lay_back(task, fold, stops)
     if action is None:
         action = _pull_nearer(task, fold, stops, cloth)
+    if action is None and memory.dragging_grasps and _lay_back(task, fold, stops, False):
+        if memory.report_once(f"dragging {fold.feature}"):
+            task.log.event(now, f"unfold: the flap over feature {fold.feature} is only reached "
+                           "where a carry dragged the cloth; spreading the rest")  # fmt: skip
+        return None
     if action is None:
         if memory.report_once(f"reach {fold.feature}"):
             task.log.event(now, f"unfold: the fold over feature {fold.feature} lies beyond the "
@@ -241,11 +254,22 @@ def _on_table_top(task: TaskContext, inset: float) -> Callable[[np.ndarray], np.
     return functools.partial(task.table.contains_xy, grow=-inset)
 
 
-def _lay_back(task: TaskContext, fold: FoldPlan, stops: list[StandingStop]) -> UnfoldAction | None:
+def _lay_back(task: TaskContext, fold: FoldPlan, stops: list[StandingStop],
+              avoid_dragging: bool = True) -> UnfoldAction | None:  # fmt: skip
     from ..control.spreading import flap_grasp, lift_for
 
-    # where the corner belongs, which may be at the table's edge
-    chosen = flap_grasp(fold, stops, place_allowed=_on_table_top(task, 0.0))
+    # where the corner belongs, which may be at the table's edge; not where a carry dragged
+    # the cloth (the grasp held the layer under the flap)
+    dragging = np.array(task.spreading.dragging_grasps).reshape(-1, 2)
+
+    def away_from_dragging(points: np.ndarray) -> np.ndarray:
+        if not avoid_dragging or not len(dragging):
+            return np.ones(len(points), dtype=bool)
+        gaps = np.linalg.norm(points[:, None, :] - dragging[None, :, :], axis=2)
+        return np.asarray(np.all(gaps >= DRAGGING_RADIUS, axis=1))
+
+    chosen = flap_grasp(fold, stops, place_allowed=_on_table_top(task, 0.0),
+                        grasp_allowed=away_from_dragging)  # fmt: skip
     if chosen is None:
         return None
     stop, grasp, place = chosen

@@ -16,10 +16,12 @@ if TYPE_CHECKING:  # the control layer loads on first use: importing clothbt.tas
 class SpreadingMemory:
     """What the spreading decisions keep across a run (`TaskContext.spreading`): the
     standing stops (built on first use), the grasp history (`GraspHistory`), the follow
-    model and the planner's settings, the unfolding passes made per hidden feature, and the
-    conditions already told as events."""
+    model and the planner's settings, the unfolding passes made per hidden feature, the
+    grasp points (2,) m whose carry dragged the cloth instead of turning a flap over (not
+    grasped for a flap again), and the conditions already told as events."""
 
     unfold_passes: dict[int, int] = field(default_factory=dict)
+    dragging_grasps: list[np.ndarray] = field(default_factory=list)
     reported: set[str] = field(default_factory=set)
     _history: GraspHistory | None = None
     _model: FollowModel | None = None

@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from clothbt.adapters import ClothObservation
-from clothbt.control.spreading.polygon import contains
+from clothbt.control.spreading.polygon import contains, sample_inside
 from clothbt.task import NothingToFix, choose_grasp, choose_unfold
 from clothbt.testing import fake_task_context
 
@@ -130,6 +130,25 @@ def test_a_folded_corner_is_laid_back_from_a_stop_that_reaches_it(scene_file):
     assert choose_unfold(ctx, ctx.observe(), Cloth(rectangle(0.0, -0.1, *SIZE)).cloth()) is None
 
 
+def test_no_pass_grasps_where_a_carry_dragged_the_cloth(scene_file):
+    ctx = fake_task_context(scene=scene_file)
+    folded_corner(ctx, 0.2)
+    first = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
+    assert first is not None and first.max_cloth_motion > 0.0  # a lay-back leaves the cloth
+    # its carry dragged the cloth (CarryGraspedPoint remembers where): grasped elsewhere
+    ctx.spreading.dragging_grasps.append(first.grasp_xy)
+    second = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
+    assert second is not None and np.linalg.norm(second.grasp_xy - first.grasp_xy) >= 0.06
+    # every point of the flap dragged it: no pass, said once
+    ctx.spreading.dragging_grasps.extend(sample_inside(first.fold.flap_xy, 0.03))
+    ctx.spreading.dragging_grasps.extend(first.fold.flap_xy)
+    assert choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth()) is None
+    assert choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth()) is None
+    said = [m for _, m in ctx.log.events if "where a carry dragged the cloth" in m]
+    assert said == ["unfold: the flap over feature 4 is only reached where a carry dragged "
+                    "the cloth; spreading the rest"]  # fmt: skip
+
+
 def test_the_end_of_a_flap_left_folded_gets_a_pass_of_its_own_after_a_lay_back(scene_file):
     ctx = fake_task_context(scene=scene_file)
     corner = folded_corner(ctx, 0.05)  # one 5 cm mesh cell: less than a fold must lack
@@ -149,6 +168,7 @@ def test_a_fold_beyond_reach_is_first_pulled_nearer_by_the_cloth_under_it(tmp_pa
     folded_corner(ctx, 0.2, cy=0.1)
     action = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
     assert action is not None and action.fold.feature == 4 and action.pull
+    assert action.max_cloth_motion == 0.0  # a pull drags the cloth by design
     assert action.stop.reaches(np.array([action.grasp_xy, action.place_xy]), 0.02).all()
     assert ctx.cloth.cloth().contains(action.grasp_xy[None])[0]
     assert not contains(action.fold.flap_xy, action.grasp_xy[None])[0]  # the cloth under it

@@ -85,13 +85,14 @@ def flap_grasp(
     spacing: float = 0.02,
     edge_inset: float = 0.0,
     place_allowed: Callable[[np.ndarray], np.ndarray] | None = None,
+    grasp_allowed: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> tuple[StandingStop, np.ndarray, np.ndarray] | None:
     """(stop, grasp_xy, place_xy): the point of the flap furthest from the fold line that
     one stop reaches, with its mirror image, `reach_margin` inside the reach; None when no
     stop reaches any. Points within `edge_inset` of the flap's outline are left out, and
     those whose mirror image `place_allowed(points)` (-> bool per point) refuses (the table
     top: a corner that would unfold beyond it is no fold to lay back, and carrying the
-    cloth there drags it off the table).
+    cloth there drags it off the table), and those `grasp_allowed(points)` refuses.
 
     The tip itself is the best grasp: the flap beyond a grasp hangs from it while it is
     carried and lands turned under, marker and all (folded_corner.yaml: grasped 3 cm short
@@ -106,6 +107,9 @@ def flap_grasp(
     places = plan.laid_back(points)
     if place_allowed is not None and len(points):
         keep = np.asarray(place_allowed(places), dtype=bool)
+        points, places = points[keep], places[keep]
+    if grasp_allowed is not None and len(points):
+        keep = np.asarray(grasp_allowed(points), dtype=bool)
         points, places = points[keep], places[keep]
     if not len(points):
         return None
