@@ -18,10 +18,11 @@ class CarryGraspedPoint(TaskNode, StatefulActionNode):
     grasped point goes over the fold line to its mirror image and the flap turns over about
     the line; with a small lift, a drag along the table. SUCCESS on arrival; FAILURE when
     the gripper loses the cloth, after `timeout` s, or, with `max_cloth_motion` > 0, as
-    soon as a feature seen at the start has moved more than that: laying a flap back turns
-    the flap over and leaves the rest of the cloth where it lies, so a cloth that follows
-    is held below the flap (measured: hard-s1 with the A1, two passes dragged every seen
-    feature 7-29 cm and the cloth's end with them). The grasp point is then remembered
+    soon as the features seen at the start have moved more than that (the median: one
+    beside the fold line may move with the flap): laying a flap back turns the flap over
+    and leaves the rest of the cloth where it lies, so a cloth that follows is held below
+    the flap (measured: hard-s1 with the A1, two passes dragged every seen feature 7-29 cm
+    and the cloth's end with them). The grasp point is then remembered
     (`SpreadingMemory.dragging_grasps`) so that no later pass grasps there."""
 
     @classmethod
@@ -69,10 +70,10 @@ class CarryGraspedPoint(TaskNode, StatefulActionNode):
         moved = self._cloth_motion()
         if moved is not None:
             self._motion.stop()
-            feature, distance = moved
             task.spreading.dragging_grasps.append(self._start_xy)
-            task.log.event(self.clock.now(), f"carry: feature {feature} moved {distance:.3f} m "
-                           "with the grasp: it holds the cloth, not the flap; stopped")  # fmt: skip
+            task.log.event(self.clock.now(), f"carry: the seen features moved {moved:.3f} m "
+                           "with the grasp (median): it holds the cloth, not the flap; "
+                           "stopped")  # fmt: skip
             return NodeStatus.FAILURE
         last = len(self._path) == 1
         if self._motion.move_towards(self._path[0], self._speed, 0.004 if last else 0.015):
@@ -81,18 +82,20 @@ class CarryGraspedPoint(TaskNode, StatefulActionNode):
                 return NodeStatus.SUCCESS
         return NodeStatus.RUNNING
 
-    def _cloth_motion(self) -> tuple[int, float] | None:
-        """(feature, m) of a feature seen at the start that moved more than allowed."""
+    def _cloth_motion(self) -> float | None:
+        """m, the median motion of the features seen at the start (and now), when more
+        than allowed."""
         if self._max_motion <= 0.0 or not self._seen:
             return None
         frame = self.task.observe()
-        for feature_id, xyz, visible in zip(frame.ids, frame.xyz, frame.visible, strict=True):
-            start = self._seen.get(int(feature_id))
-            if visible and start is not None:
-                distance = float(np.linalg.norm(xyz[:2] - start))
-                if distance > self._max_motion:
-                    return int(feature_id), distance
-        return None
+        motions = [
+            float(np.linalg.norm(xyz[:2] - self._seen[int(feature_id)]))
+            for feature_id, xyz, visible in zip(frame.ids, frame.xyz, frame.visible, strict=True)
+            if visible and int(feature_id) in self._seen
+        ]  # fmt: skip
+        if not motions or float(np.median(motions)) <= self._max_motion:
+            return None
+        return float(np.median(motions))
 
     def on_halted(self) -> None:
         self.task.arm.stop()

@@ -84,12 +84,14 @@ def test_carry_follows_an_arc_to_the_place_lifted_on_the_way():
 @pytest.mark.parametrize("limit", [0.04, 0.0])
 def test_a_carry_that_drags_the_cloth_stops_and_its_grasp_is_remembered(limit):
     # laying a flap back leaves the cloth in place: a cloth that follows (here every feature
-    # at 6 cm/s) was grasped below the flap; with no limit (a pull) the carry goes on
+    # at 6 cm/s) was grasped below the flap; with no limit (a pull) the carry goes on. One
+    # feature beside the fold line moving twice as fast does not stop it alone.
     ctx = fake_task_context(TARGETS)
     grasping(ctx)
     start, t0 = ctx.tcp_position(), ctx.clock.now()
     seen = ctx.features.features().xyz.copy()
-    ctx.features.set_xyz(lambda t: seen + np.array([0.06 * (t - t0), 0.0, 0.0]))
+    speed = np.array([[0.12], [0.06], [0.06], [0.06]])
+    ctx.features.set_xyz(lambda t: seen + speed * np.array([t - t0, 0.0, 0.0]))
     place = ";".join(map(str, start + np.array([0.2, 0.0, 0.0])))
     body = f'<CarryGraspedPoint place_point="{place}" max_cloth_motion="{limit}"/>'
     statuses = run(tree_of(body, ctx), ctx)
@@ -99,7 +101,7 @@ def test_a_carry_that_drags_the_cloth_stops_and_its_grasp_is_remembered(limit):
         assert ctx.spreading.dragging_grasps == []
         return
     assert statuses[-1] is NodeStatus.FAILURE and len(dragged) == 1
-    moved = float(dragged[0].split(" moved ")[1].split(" m")[0])
+    moved = float(dragged[0].split(" moved ")[1].split(" m ")[0])
     assert limit <= moved < limit + 0.01  # stopped at once
     assert np.linalg.norm(ctx.tcp_position()[:2] - start[:2]) < 0.1  # short of the place
     (grasp,) = ctx.spreading.dragging_grasps
