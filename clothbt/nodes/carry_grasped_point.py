@@ -52,7 +52,9 @@ class CarryGraspedPoint(TaskNode, StatefulActionNode):
         self._deadline = self.clock.now() + self.get_input("timeout")
         self._max_motion = float(self.get_input("max_cloth_motion"))
         self._start_xy = start[:2].copy()
-        frame = self.task.observe()
+        # the sensor alone, not `task.observe()`: the task's memory of sightings stays the
+        # surveys' (a carry that leaves the cloth in place changes no decision)
+        frame = self.task.features.features()
         self._seen = {int(i): xyz[:2].copy() for i, xyz, v in
                       zip(frame.ids, frame.xyz, frame.visible, strict=True) if v}  # fmt: skip
         return NodeStatus.RUNNING
@@ -87,7 +89,7 @@ class CarryGraspedPoint(TaskNode, StatefulActionNode):
         than allowed."""
         if self._max_motion <= 0.0 or not self._seen:
             return None
-        frame = self.task.observe()
+        frame = self.task.features.features()
         motions = [
             float(np.linalg.norm(xyz[:2] - self._seen[int(feature_id)]))
             for feature_id, xyz, visible in zip(frame.ids, frame.xyz, frame.visible, strict=True)
