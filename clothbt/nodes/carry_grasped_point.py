@@ -33,7 +33,7 @@ class CarryGraspedPoint(TaskNode, StatefulActionNode):
             InputPort("speed", float, 0.06, "m/s, tcp speed along the arc"),
             InputPort("timeout", float, 30.0, "s"),
             InputPort("max_cloth_motion", float, 0.0,
-                      "m a feature seen at the start may move (0: no check)"),
+                      "m the features seen at the start may move, median (0: no check)"),
         ]  # fmt: skip
 
     def on_start(self) -> NodeStatus:
@@ -95,9 +95,8 @@ class CarryGraspedPoint(TaskNode, StatefulActionNode):
             for feature_id, xyz, visible in zip(frame.ids, frame.xyz, frame.visible, strict=True)
             if visible and int(feature_id) in self._seen
         ]  # fmt: skip
-        if not motions or float(np.median(motions)) <= self._max_motion:
-            return None
-        return float(np.median(motions))
+        median = float(np.median(motions)) if motions else 0.0
+        return median if median > self._max_motion else None
 
     def on_halted(self) -> None:
         self.task.arm.stop()

@@ -32,7 +32,7 @@ class FindFoldedCorner(TaskNode, SyncActionNode):
                        description="x;y;z (m, world) to carry the grasped point to"),
             OutputPort("lift", float, description="m to lift it on the way"),
             OutputPort("max_cloth_motion", float,
-                       description="m a seen feature may move meanwhile (0: no limit)"),
+                       description="m the seen features may move meanwhile, median (0: no limit)"),
         ]  # fmt: skip
 
     def tick(self) -> NodeStatus:

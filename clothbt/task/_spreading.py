@@ -28,7 +28,7 @@ if TYPE_CHECKING:  # the control layer loads on first use: importing clothbt.tas
 MAX_UNFOLD_PASSES = 5  # per hidden feature: a fold laid back in part is smaller each pass
 MIN_FLAP_GRASP = 0.04  # m from the fold line: nearer, a pass lays back too little
 DRAGGING_RADIUS = 0.06  # m around a grasp whose carry dragged the cloth: not grasped again
-LAY_BACK_CLOTH_MOTION = 0.04  # m a seen feature may move while a flap is laid back
+LAY_BACK_CLOTH_MOTION = 0.04  # m the seen features may move (median) as a flap is laid back
 RESIDUAL_FOLD = 0.0005  # of the cloth's area: the least the end of a flap left folded lacks
 
 
