@@ -185,8 +185,10 @@ def choose_unfold(
     task: TaskContext, frame: FeatureFrame, cloth: ClothObservation
 ) -> UnfoldAction | None:
     """A pass at a folded-over corner (see `clothbt.control.spreading.find_fold`), or None
-    when nothing looks folded, or the fold cannot be handled (told once as an event): passes
-    used up, or neither the flap nor a pull bringing it nearer is in reach."""
+    when nothing looks folded, or no fold can be handled (each told once as an event):
+    passes used up, or neither the flap nor a pull bringing it nearer is in reach. A fold
+    that cannot be handled gives way to the next one (two corners folded at one end, the
+    larger beyond reach: hard-s6 with the Husky gave up at once)."""
     from ..control.spreading import Attempt, find_fold, task_cost
 
     memory = task.spreading
@@ -201,16 +203,37 @@ def choose_unfold(
     features = np.where(visible[:, None], state.feature_xy, 0.0)
     width, depth = task.scene.cloth.size
     size = (float(width), float(depth))
-    fold = find_fold(ids, visible, features, rest, size, cloth.outline_xy, cloth.area_m2)
-    laid_back_in_part = [fid for fid, seen in zip(ids, visible, strict=True)
-                         if not seen and memory.unfold_passes.get(fid)]  # fmt: skip
-    if fold is None and laid_back_in_part:
-        # a pass that grasped short of the tip leaves the end of the flap folded, its
-        # feature still under it: look again at that corner alone, for the little it lacks
+    hidden = [int(fid) for fid, seen in zip(ids, visible, strict=True) if not seen]
+    skipped: set[int] = set()
+    while len(skipped) < len(hidden):
+        candidates = [fid for fid in hidden if fid not in skipped]
         fold = find_fold(ids, visible, features, rest, size, cloth.outline_xy, cloth.area_m2,
-                         min_missing_fraction=RESIDUAL_FOLD, only=laid_back_in_part)  # fmt: skip
-    if fold is None:
-        return None
+                         only=candidates)  # fmt: skip
+        laid_back_in_part = [fid for fid in candidates if memory.unfold_passes.get(fid)]
+        if fold is None and laid_back_in_part:
+            # a pass that grasped short of the tip leaves the end of the flap folded, its
+            # feature still under it: look again at that corner alone, for the little it lacks
+            fold = find_fold(ids, visible, features, rest, size, cloth.outline_xy,
+                             cloth.area_m2, min_missing_fraction=RESIDUAL_FOLD,
+                             only=laid_back_in_part)  # fmt: skip
+        if fold is None:
+            return None
+        action = _pass_at(task, fold, cloth)
+        if action is not None:
+            memory.unfold_passes[fold.feature] = memory.unfold_passes.get(fold.feature, 0) + 1
+            aim = memory.settings(task).aim * state.tolerance
+            memory.history.start(Attempt(
+                action.grasp_xy.copy(), action.stop.xy, task_cost(state.errors()[visible], aim),
+                kind="unfold", feature=fold.feature, hidden_before=int((~visible).sum()),
+            ))  # fmt: skip
+            return action
+        skipped.add(fold.feature)
+    return None
+
+
+def _pass_at(task: TaskContext, fold: FoldPlan, cloth: ClothObservation) -> UnfoldAction | None:
+    """The next pass at this fold, or None when it cannot be handled (told once)."""
+    memory = task.spreading
     now = task.clock.now()
     passes = memory.unfold_passes.get(fold.feature, 0)
     if passes >= MAX_UNFOLD_PASSES:
@@ -235,17 +258,9 @@ def choose_unfold(
             task.log.event(now, f"unfold: the flap over feature {fold.feature} is only reached "
                            "where a carry dragged the cloth; spreading the rest")  # fmt: skip
         return None
-    if action is None:
-        if memory.report_once(f"reach {fold.feature}"):
-            task.log.event(now, f"unfold: the fold over feature {fold.feature} lies beyond the "
-                           "arm's reach from every standing pose; spreading the rest")  # fmt: skip
-        return None
-    memory.unfold_passes[fold.feature] = passes + 1
-    aim = memory.settings(task).aim * state.tolerance
-    memory.history.start(Attempt(
-        action.grasp_xy.copy(), action.stop.xy, task_cost(state.errors()[visible], aim),
-        kind="unfold", feature=fold.feature, hidden_before=int((~visible).sum()),
-    ))  # fmt: skip
+    if action is None and memory.report_once(f"reach {fold.feature}"):
+        task.log.event(now, f"unfold: the fold over feature {fold.feature} lies beyond the "
+                       "arm's reach from every standing pose; spreading the rest")  # fmt: skip
     return action
 
 

@@ -149,6 +149,27 @@ def test_no_pass_grasps_where_a_carry_dragged_the_cloth(scene_file):
                     "the cloth; spreading the rest"]  # fmt: skip
 
 
+def test_a_fold_that_cannot_be_handled_gives_way_to_the_next_one(scene_file):
+    # corners 4 (+x, -y) and 2 (-x, +y) folded over; feature 4's passes are used up: the
+    # fold over feature 2 gets the pass (hard-s6 with the Husky gave up at once)
+    ctx = fake_task_context(scene=scene_file)
+    hx, hy, cy, leg4, leg2 = SIZE[0] / 2, SIZE[1] / 2, -0.1, 0.2, 0.15
+    ctx.cloth = Cloth([[-hx, cy - hy], [hx - leg4, cy - hy], [hx, cy - hy + leg4],
+                       [hx, cy + hy], [-hx + leg2, cy + hy], [-hx, cy + hy - leg2]])  # fmt: skip
+    ctx.features.hide(4, 2)
+    first = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
+    assert first is not None and first.fold.feature == 4  # the larger flap first
+    ctx.spreading.history.judge(0.0)
+    ctx.spreading.unfold_passes[4] = 5
+    action = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
+    assert action is not None and action.fold.feature == 2
+    assert np.linalg.norm(action.fold.corner_xy - [-hx, cy + hy]) < 0.02
+    assert ctx.spreading.unfold_passes == {4: 5, 2: 1}
+    assert [m for _, m in ctx.log.events if "still folded under" in m] == [
+        "unfold: feature 4 still folded under after 5 passes; spreading the rest"
+    ]
+
+
 def test_the_end_of_a_flap_left_folded_gets_a_pass_of_its_own_after_a_lay_back(scene_file):
     ctx = fake_task_context(scene=scene_file)
     corner = folded_corner(ctx, 0.05)  # one 5 cm mesh cell: less than a fold must lack
