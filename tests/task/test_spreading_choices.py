@@ -159,7 +159,6 @@ def test_a_fold_that_cannot_be_handled_gives_way_to_the_next_one(scene_file):
     ctx.features.hide(4, 2)
     first = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
     assert first is not None and first.fold.feature == 4  # the larger flap first
-    ctx.spreading.history.judge(0.0)
     ctx.spreading.unfold_passes[4] = 5
     action = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
     assert action is not None and action.fold.feature == 2
