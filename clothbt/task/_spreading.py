@@ -57,8 +57,8 @@ class UnfoldAction:
 
     @property
     def max_cloth_motion(self) -> float:
-        """m a seen feature may move during the carry (0: no limit): a pull drags the cloth
-        by design; a flap laid back leaves the rest of it in place."""
+        """m the seen features may move during the carry, median (0: no limit): a pull
+        drags the cloth by design; a flap laid back leaves the rest of it in place."""
         return 0.0 if self.pull else LAY_BACK_CLOTH_MOTION
 
 

@@ -289,7 +289,13 @@ def pull_fold_into_reach(
     needed = np.array([goal, plan.laid_back(goal)])  # the flap point and its place
     if any(stop.reaches(needed, reach_margin).all() for stop in stops):
         return None  # some stop reaches it already: no pull needed
-    grid = sample_inside(outline_xy, spacing)
+
+    def graspable(points: np.ndarray) -> np.ndarray:
+        """The points on the cloth under the flap, 2 cm or more inside its outline."""
+        points = points[contains(outline_xy, points) & ~contains(plan.flap_xy, points)]
+        return points[distance_to_boundary(outline_xy, points) >= 0.02]
+
+    grid = graspable(sample_inside(outline_xy, spacing).reshape(-1, 2))
     best: tuple[float, StandingStop, np.ndarray, np.ndarray] | None = None
     for stop in stops:
         radius = stop.reach_xy - reach_margin
@@ -298,10 +304,8 @@ def pull_fold_into_reach(
         angles = np.linspace(0.0, 2.0 * np.pi, max(int(2.0 * np.pi * radius / 0.01), 8),
                              endpoint=False)  # fmt: skip
         circle = np.stack([np.cos(angles), np.sin(angles)], axis=1)
-        rim = stop.arm_base_xy + (radius - 1e-3) * circle
-        samples = np.vstack([grid[stop.reaches(grid, reach_margin)].reshape(-1, 2), rim])
-        samples = samples[contains(outline_xy, samples) & ~contains(plan.flap_xy, samples)]
-        samples = samples[distance_to_boundary(outline_xy, samples) >= 0.02]
+        rim = graspable(stop.arm_base_xy + (radius - 1e-3) * circle)
+        samples = np.vstack([grid[stop.reaches(grid, reach_margin)], rim])
         for grasp in samples:
             to_base = stop.arm_base_xy - grasp
             direction = to_base / max(float(np.linalg.norm(to_base)), 1e-9)
