@@ -20,6 +20,7 @@ import numpy as np
 
 from ._context import TaskContext
 from ._errors import NothingToFix
+from ._spreading_memory import UnfoldPass
 
 if TYPE_CHECKING:  # the control layer loads on first use: importing clothbt.task stays light
     from ..adapters import ClothObservation, FeatureFrame
@@ -27,9 +28,12 @@ if TYPE_CHECKING:  # the control layer loads on first use: importing clothbt.tas
 
 MAX_UNFOLD_PASSES = 5  # per hidden feature: a fold laid back in part is smaller each pass
 MIN_FLAP_GRASP = 0.04  # m from the fold line: nearer, a pass lays back too little
+PULL_WANT = 0.08  # m from the fold line: the flap point a pull brings into reach
 DRAGGING_RADIUS = 0.06  # m around a grasp whose carry dragged the cloth: not grasped again
 LAY_BACK_CLOTH_MOTION = 0.04  # m the seen features may move (median) as a flap is laid back
 RESIDUAL_FOLD = 0.0005  # of the cloth's area: the least the end of a flap left folded lacks
+FRUITLESS_PASS = 0.85  # of the flap's area: a lay-back pass that left more did nothing
+DEEPER = 0.02  # m further from the fold line than a pass that did nothing: the next one
 
 
 @dataclass(frozen=True)
@@ -198,7 +202,8 @@ def choose_unfold(
     ids = state.feature_ids
     for fid, seen in zip(ids, visible, strict=True):
         if seen:  # laid back (or never folded): a fold over it later starts afresh
-            memory.unfold_passes.pop(fid, None)
+            for kept in (memory.unfold_passes, memory.last_pass, memory.fruitless_depth):
+                kept.pop(fid, None)
     rest = feature_rest_xy(task, ids)
     features = np.where(visible[:, None], state.feature_xy, 0.0)
     width, depth = task.scene.cloth.size
@@ -221,6 +226,8 @@ def choose_unfold(
         action = _pass_at(task, fold, cloth)
         if action is not None:
             memory.unfold_passes[fold.feature] = memory.unfold_passes.get(fold.feature, 0) + 1
+            memory.last_pass[fold.feature] = UnfoldPass(action.grasp_xy.copy(), fold.flap_area,
+                                                        action.pull)  # fmt: skip
             aim = memory.settings(task).aim * state.tolerance
             memory.history.start(Attempt(
                 action.grasp_xy.copy(), action.stop.xy, task_cost(state.errors()[visible], aim),
@@ -250,9 +257,15 @@ def _pass_at(task: TaskContext, fold: FoldPlan, cloth: ClothObservation) -> Unfo
                            "the rest")  # fmt: skip
         return None
     stops = memory.stops(task)
-    action = _lay_back(task, fold, stops)
+    deeper = _judge_last_pass(task, fold)
+    action = _lay_back(task, fold, stops, deeper=deeper)
     if action is None:
-        action = _pull_nearer(task, fold, stops, cloth)
+        action = _pull_nearer(task, fold, stops, cloth, want=max(PULL_WANT, deeper + DEEPER))
+    if action is None and deeper > 0.0 and _lay_back(task, fold, stops):
+        if memory.report_once(f"fruitless {fold.feature}"):
+            task.log.event(now, f"unfold: the flap over feature {fold.feature} is reached only "
+                           "where passes left it as it was; spreading the rest")  # fmt: skip
+        return None
     if action is None and memory.dragging_grasps and _lay_back(task, fold, stops, False):
         if memory.report_once(f"dragging {fold.feature}"):
             task.log.event(now, f"unfold: the flap over feature {fold.feature} is only reached "
@@ -264,13 +277,40 @@ def _pass_at(task: TaskContext, fold: FoldPlan, cloth: ClothObservation) -> Unfo
     return action
 
 
+def _judge_last_pass(task: TaskContext, fold: FoldPlan) -> float:
+    """m from the fold line the next lay-back must grasp at least (0: anywhere): further
+    than any pass that left this fold as it was (hard-s1 with the Husky: five passes 4-6 cm
+    from the line of a 22 cm flap, three at one point, laid back nothing). Such a pass is
+    told, and its depth remembered (a pull moves the flap, not the depth it needs)."""
+    memory = task.spreading
+    last = memory.last_pass.pop(fold.feature, None)
+    if (last is not None and not last.pull and not _dragged(task, last.grasp_xy)
+            and fold.flap_area > FRUITLESS_PASS * last.flap_area):  # fmt: skip
+        height = float(fold.line_distance(last.grasp_xy[None])[0])
+        deepest = max(memory.fruitless_depth.get(fold.feature, 0.0), height)
+        memory.fruitless_depth[fold.feature] = deepest
+        task.log.event(task.clock.now(), f"unfold: the pass at feature {fold.feature} "
+                       f"{height:.3f} m from the fold line left it as it was (flap "
+                       f"{last.flap_area:.3f} -> {fold.flap_area:.3f} m^2): the next grasps "
+                       "further into it")  # fmt: skip
+    if fold.feature not in memory.fruitless_depth:
+        return 0.0
+    return memory.fruitless_depth[fold.feature] + DEEPER
+
+
+def _dragged(task: TaskContext, grasp_xy: np.ndarray) -> bool:
+    """Whether the carry from this grasp dragged the cloth (it is told apart, and avoided)."""
+    dragging = np.array(task.spreading.dragging_grasps).reshape(-1, 2)
+    return bool(np.any(np.linalg.norm(dragging - grasp_xy, axis=1) < 0.5 * DRAGGING_RADIUS))
+
+
 def _on_table_top(task: TaskContext, inset: float) -> Callable[[np.ndarray], np.ndarray]:
     """bool per world xy point: `inset` m or more inside the table top's edge."""
     return functools.partial(task.table.contains_xy, grow=-inset)
 
 
 def _lay_back(task: TaskContext, fold: FoldPlan, stops: list[StandingStop],
-              avoid_dragging: bool = True) -> UnfoldAction | None:  # fmt: skip
+              avoid_dragging: bool = True, deeper: float = 0.0) -> UnfoldAction | None:  # fmt: skip
     from ..control.spreading import flap_grasp, lift_for
 
     # where the corner belongs, which may be at the table's edge; not where a carry dragged
@@ -290,19 +330,20 @@ def _lay_back(task: TaskContext, fold: FoldPlan, stops: list[StandingStop],
     stop, grasp, place = chosen
     height = float(fold.line_distance(grasp[None])[0])
     tip = float(fold.line_distance(fold.tip_xy[None])[0])
-    if height < min(MIN_FLAP_GRASP, 0.5 * tip):
+    if height < min(MIN_FLAP_GRASP, 0.5 * tip) or height < min(deeper, tip):
         return None
     lift = lift_for(float(np.linalg.norm(place - grasp)))
     return UnfoldAction(fold, stop, grasp, place, lift, pull=False)
 
 
 def _pull_nearer(
-    task: TaskContext, fold: FoldPlan, stops: list[StandingStop], cloth: ClothObservation
-) -> UnfoldAction | None:
+    task: TaskContext, fold: FoldPlan, stops: list[StandingStop], cloth: ClothObservation,
+    want: float,
+) -> UnfoldAction | None:  # fmt: skip
     from ..control.spreading import pull_fold_into_reach
 
     chosen = pull_fold_into_reach(fold, stops, cloth.outline_xy, _on_table_top(task, 0.02),
-                                  model=task.spreading.model)  # fmt: skip
+                                  model=task.spreading.model, want=want)  # fmt: skip
     if chosen is None:
         return None
     stop, grasp, drag = chosen

@@ -12,15 +12,29 @@ if TYPE_CHECKING:  # the control layer loads on first use: importing clothbt.tas
     from ._context import TaskContext
 
 
+@dataclass(frozen=True)
+class UnfoldPass:
+    """A pass made at a fold: where it grasped (m, world), the flap's area before (m^2),
+    and whether it pulled the cloth under the fold (which leaves the flap as it is)."""
+
+    grasp_xy: np.ndarray
+    flap_area: float
+    pull: bool
+
+
 @dataclass
 class SpreadingMemory:
     """What the spreading decisions keep across a run (`TaskContext.spreading`): the
     standing stops (built on first use), the grasp history (`GraspHistory`), the follow
     model and the planner's settings, the unfolding passes made per hidden feature, the
-    grasp points (2,) m whose carry dragged the cloth instead of turning a flap over (not
-    grasped for a flap again), and the conditions already told as events."""
+    last of them per feature (`UnfoldPass`: judged by the next), how far from the fold line
+    (m) the deepest pass that left its fold as it was grasped, per feature, the grasp
+    points (2,) m whose carry dragged the cloth instead of turning a flap over (not grasped
+    for a flap again), and the conditions already told as events."""
 
     unfold_passes: dict[int, int] = field(default_factory=dict)
+    last_pass: dict[int, UnfoldPass] = field(default_factory=dict)
+    fruitless_depth: dict[int, float] = field(default_factory=dict)
     dragging_grasps: list[np.ndarray] = field(default_factory=list)
     reported: set[str] = field(default_factory=set)
     _history: GraspHistory | None = None

@@ -181,6 +181,36 @@ def test_the_end_of_a_flap_left_folded_gets_a_pass_of_its_own_after_a_lay_back(s
     assert ctx.spreading.unfold_passes == {4: 2}
 
 
+def test_a_pass_that_left_the_fold_as_it_was_is_not_made_again_there(tmp_path):
+    # the cloth 5 cm beyond the table's middle: the stops reach 4 cm into the 18 cm flap;
+    # a pass there that laid back nothing is followed by one further into the flap, or by a
+    # pull that brings that into reach (hard-s1 with the Husky: five passes, three at one
+    # point)
+    ctx = fake_task_context(scene=write_scene(tmp_path, cloth_y=0.05))
+    folded_corner(ctx, 0.25, cy=0.05)
+    first = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
+    assert first is not None and not first.pull
+    first_height = float(first.fold.line_distance(first.grasp_xy[None])[0])
+    second = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())  # the fold as it was
+    told = [m for _, m in ctx.log.events if "left it as it was" in m]
+    assert first_height < 0.05
+    assert told == [f"unfold: the pass at feature 4 {first_height:.3f} m from the fold line "
+                    "left it as it was (flap 0.031 -> 0.031 m^2): the next grasps further "
+                    "into it"]  # fmt: skip
+    assert second is not None
+    if not second.pull:
+        assert second.fold.line_distance(second.grasp_xy[None])[0] >= first_height + 0.02
+    assert ctx.spreading.fruitless_depth == {4: pytest.approx(first_height)}
+    # a pass that shrank the flap is no such pass: the next one may grasp anywhere
+    ctx2 = fake_task_context(scene=write_scene(tmp_path, cloth_y=0.05))
+    folded_corner(ctx2, 0.25, cy=0.05)
+    assert choose_unfold(ctx2, ctx2.observe(), ctx2.cloth.cloth()) is not None
+    folded_corner(ctx2, 0.21, cy=0.05)  # 70 % of the flap left
+    assert choose_unfold(ctx2, ctx2.observe(), ctx2.cloth.cloth()) is not None
+    assert not any("left it as it was" in m for _, m in ctx2.log.events)
+    assert ctx2.spreading.fruitless_depth == {}
+
+
 def test_a_fold_beyond_reach_is_first_pulled_nearer_by_the_cloth_under_it(tmp_path):
     # a 1.0 m deep table with the cloth 0.1 m beyond its middle: no stop reaches 4 cm into
     # the flap (hard-s2 of the sweep with the Husky's shorter arm)
