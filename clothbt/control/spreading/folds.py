@@ -261,9 +261,6 @@ def _densify(polygon: np.ndarray, step: float) -> np.ndarray:
     return np.vstack(points)
 
 
-PARTIAL_PULLS = (1.0, 0.75, 0.5)  # of a drag: shorter ones, where the whole leaves the table
-
-
 def pull_fold_into_reach(
     plan: FoldPlan,
     stops: list[StandingStop],
@@ -275,18 +272,14 @@ def pull_fold_into_reach(
     spacing: float = 0.03,
     want: float = 0.08,
     max_drag: float = 0.35,
-    min_gain: float = 0.05,
 ) -> tuple[StandingStop, np.ndarray, np.ndarray] | None:
     """(stop, grasp_xy, drag_xy): the shortest drag of the cloth (not the flap) towards a
     stop's arm base after which that stop reaches a flap point `want` m from the fold line
-    (or short of the tip) and where it is laid back, as the follow model predicts. When no
-    drag of at most `max_drag` m does, the `max_drag` m drag that brings the two nearest
-    to its stop's reach, if that is `min_gain` m nearer than any stop's reach is now: the
-    next pass pulls again (hard-s6 with the Husky: both flaps 17 cm beyond every reach, a
-    drag of 0.65 m needed). None when a stop reaches them already, or no drag brings them
-    nearer. The grasp is any cloth point the stop reaches (`reach_margin` inside, 2 cm
-    inside the outline): the flap, lying on the cloth, slides with it. The drag keeps the
-    perceived outline and the corner's unfolded place on the table top
+    (or short of the tip) and where it is laid back, as the follow model predicts; None
+    when no stop reaches them already and no drag of at most `max_drag` m is predicted to
+    bring them into reach. The grasp is any cloth point the stop reaches (`reach_margin`
+    inside, 2 cm inside the outline): the flap, lying on the cloth, slides with it. The
+    drag keeps the perceived outline and the corner's unfolded place on the table top
     (`inside_table(points)` -> bool per point), and leaves cloth that some stop reaches to
     pull it back after (against the drag, within 60 degrees)."""
     model = model or FollowModel()
@@ -303,12 +296,7 @@ def pull_fold_into_reach(
         return points[distance_to_boundary(outline_xy, points) >= 0.02]
 
     grid = graspable(sample_inside(outline_xy, spacing).reshape(-1, 2))
-    now = min(_shortfall(needed, stop.arm_base_xy, stop.reach_xy - reach_margin) for stop in stops)
-    # every drag: (shortfall m, length m), a drag into reach (shortfall 0) first, the
-    # shortest of them; then those a part of the way (as far as the table's edge lets the
-    # cloth go), the nearest to reach first
-    keys: list[tuple[float, float]] = []
-    drags: list[tuple[StandingStop, np.ndarray, np.ndarray]] = []
+    best: tuple[float, StandingStop, np.ndarray, np.ndarray] | None = None
     for stop in stops:
         radius = stop.reach_xy - reach_margin
         # the grid, and the edge of the reach: the cloth reached may be a strip narrower
@@ -324,31 +312,17 @@ def pull_fold_into_reach(
             follow = model.weights(needed, grasp, direction)
             length = max(_drag_into_disc(p, w * direction, stop.arm_base_xy, radius)
                          for p, w in zip(needed, follow, strict=True))  # fmt: skip
-            for fraction in PARTIAL_PULLS:
-                part = fraction * min(length, max_drag)
-                if part >= length:
-                    keys.append((0.0, part))
-                else:
-                    after = needed + part * follow[:, None] * direction
-                    shortfall = _shortfall(after, stop.arm_base_xy, radius)
-                    if shortfall > now - min_gain:
-                        continue  # not nearer enough to be worth a pull
-                    keys.append((shortfall, part))
-                drags.append((stop, grasp, part * direction))
-    for index in sorted(range(len(keys)), key=keys.__getitem__):  # stable: ties keep order
-        stop, grasp, drag = drags[index]
-        moved = outline_xy + model.displacements(outline_xy, grasp, drag)
-        corner = plan.corner_xy + model.displacements(plan.corner_xy[None], grasp, drag)
-        if not inside_table(np.vstack([moved, corner])).all():
-            continue  # the cloth, or the corner once laid back, would leave the table
-        if _pulled_back(moved, drag, stops, spacing):
-            return stop, grasp.copy(), drag
-    return None
-
-
-def _shortfall(points_xy: np.ndarray, centre_xy: np.ndarray, radius: float) -> float:
-    """m, how far the furthest of the points lies beyond the disc (0 inside)."""
-    return max(float(np.max(np.linalg.norm(points_xy - centre_xy, axis=1))) - radius, 0.0)
+            if length > max_drag or (best is not None and length >= best[0]):
+                continue
+            drag = length * direction
+            moved = outline_xy + model.displacements(outline_xy, grasp, drag)
+            corner = plan.corner_xy + model.displacements(plan.corner_xy[None], grasp, drag)
+            if not inside_table(np.vstack([moved, corner])).all():
+                continue  # the cloth, or the corner once laid back, would leave the table
+            if not _pulled_back(moved, drag, stops, spacing):
+                continue
+            best = (length, stop, grasp.copy(), drag)
+    return None if best is None else (best[1], best[2], best[3])
 
 
 def _pulled_back(outline_xy: np.ndarray, drag_xy: np.ndarray, stops: list[StandingStop],

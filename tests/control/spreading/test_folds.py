@@ -191,40 +191,5 @@ def test_a_fold_beyond_reach_is_pulled_towards_a_stop_first(reach):
     assert pull_fold_into_reach(plan, long_arm, outline, on_table) is None
 
 
-def test_a_fold_beyond_every_drag_is_pulled_a_part_of_the_way():
-    # drags of at most 8 cm cannot bring the flap into reach (13 cm are needed): the one
-    # that brings it nearest, if 5 cm nearer than now; the next pass pulls again
-    outline = folded_outline(0.3)
-    visible = np.array([True, True, True, False])
-    plan = find_fold(IDS, visible, REST, REST, SIZE, outline, SIZE[0] * SIZE[1] - 0.045)
-    table = TableTop(centre_xy=(0.0, 0.0), yaw=0.0, size_xy=(2.6, 1.15), top_height=0.28)
-    keep_out = BaseKeepOut(table, safe_distance=0.1, footprint_radius=0.25)
-    stops = stops_around_table(keep_out, np.array([0.12, 0.0, 0.45]), reach=0.6)
-
-    def on_table(points):
-        return table.contains_xy(points, grow=-0.02)
-
-    model = FollowModel()
-    height = _height(plan, plan.tip_xy)
-    normal = (plan.tip_xy - plan.laid_back(plan.tip_xy)) / (2.0 * height)
-    flap_point = plan.fold_point_xy + 0.08 * normal
-    needed = np.array([flap_point, plan.laid_back(flap_point)])
-
-    def beyond_reach(points):  # m, the furthest point's distance beyond the nearest reach
-        return min(max(np.linalg.norm(points - s.arm_base_xy, axis=1).max() - s.reach_xy + 0.02,
-                       0.0) for s in stops)  # fmt: skip
-
-    stop, grasp, drag = pull_fold_into_reach(plan, stops, outline, on_table, max_drag=0.08)
-    assert np.linalg.norm(drag) == pytest.approx(0.08)
-    assert drag @ (stop.arm_base_xy - grasp) > 0.99 * 0.08 * np.linalg.norm(
-        stop.arm_base_xy - grasp
-    )
-    after = needed + model.displacements(needed, grasp, drag)
-    assert 0.0 < beyond_reach(after) < beyond_reach(needed) - 0.05
-    assert on_table(outline + model.displacements(outline, grasp, drag)).all()
-    # a drag that brings it less than 5 cm nearer is not worth a pass
-    assert pull_fold_into_reach(plan, stops, outline, on_table, max_drag=0.06) is None
-
-
 def _height(plan, point):
     return float(plan.line_distance(np.asarray(point)[None])[0])
