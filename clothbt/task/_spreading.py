@@ -27,6 +27,7 @@ if TYPE_CHECKING:  # the control layer loads on first use: importing clothbt.tas
     from ..control.spreading import ClothState, FoldPlan, GraspPlan, StandingStop
 
 MAX_UNFOLD_PASSES = 5  # per hidden feature: a fold laid back in part is smaller each pass
+MAX_UNFOLD_PULLS = 3  # per hidden feature: pulls of the cloth under its fold into reach
 MIN_FLAP_GRASP = 0.04  # m from the fold line: nearer, a pass lays back too little
 PULL_WANT = 0.08  # m from the fold line: the flap point a pull brings into reach
 DRAGGING_RADIUS = 0.06  # m around a grasp whose carry dragged the cloth: not grasped again
@@ -202,7 +203,8 @@ def choose_unfold(
     ids = state.feature_ids
     for fid, seen in zip(ids, visible, strict=True):
         if seen:  # laid back (or never folded): a fold over it later starts afresh
-            for kept in (memory.unfold_passes, memory.last_pass, memory.fruitless_depth):
+            for kept in (memory.unfold_passes, memory.unfold_pulls, memory.last_pass,
+                         memory.fruitless_depth):  # fmt: skip
                 kept.pop(fid, None)
     rest = feature_rest_xy(task, ids)
     features = np.where(visible[:, None], state.feature_xy, 0.0)
@@ -225,7 +227,8 @@ def choose_unfold(
             return None
         action = _pass_at(task, fold, cloth)
         if action is not None:
-            memory.unfold_passes[fold.feature] = memory.unfold_passes.get(fold.feature, 0) + 1
+            counts = memory.unfold_pulls if action.pull else memory.unfold_passes
+            counts[fold.feature] = counts.get(fold.feature, 0) + 1
             memory.last_pass[fold.feature] = UnfoldPass(action.grasp_xy.copy(), fold.flap_area,
                                                         action.pull)  # fmt: skip
             aim = memory.settings(task).aim * state.tolerance
@@ -259,8 +262,14 @@ def _pass_at(task: TaskContext, fold: FoldPlan, cloth: ClothObservation) -> Unfo
     stops = memory.stops(task)
     deeper = _judge_last_pass(task, fold)
     action = _lay_back(task, fold, stops, deeper=deeper)
-    if action is None:
+    pulls = memory.unfold_pulls.get(fold.feature, 0)
+    if action is None and pulls < MAX_UNFOLD_PULLS:
         action = _pull_nearer(task, fold, stops, cloth, want=max(PULL_WANT, deeper + DEEPER))
+    if action is None and pulls >= MAX_UNFOLD_PULLS:
+        if memory.report_once(f"pulls {fold.feature}"):
+            task.log.event(now, f"unfold: the fold over feature {fold.feature} is still beyond "
+                           f"reach after {pulls} pulls; spreading the rest")  # fmt: skip
+        return None
     if action is None and deeper > 0.0 and _lay_back(task, fold, stops):
         if memory.report_once(f"fruitless {fold.feature}"):
             task.log.event(now, f"unfold: the flap over feature {fold.feature} is reached only "

@@ -163,7 +163,8 @@ def test_a_fold_that_cannot_be_handled_gives_way_to_the_next_one(scene_file):
     action = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
     assert action is not None and action.fold.feature == 2
     assert np.linalg.norm(action.fold.corner_xy - [-hx, cy + hy]) < 0.02
-    assert ctx.spreading.unfold_passes == {4: 5, 2: 1}
+    counted = ctx.spreading.unfold_pulls if action.pull else ctx.spreading.unfold_passes
+    assert counted[2] == 1 and ctx.spreading.unfold_passes[4] == 5
     assert [m for _, m in ctx.log.events if "still folded under" in m] == [
         "unfold: feature 4 still folded under after 5 passes; spreading the rest"
     ]
@@ -225,7 +226,14 @@ def test_a_fold_beyond_reach_is_first_pulled_nearer_by_the_cloth_under_it(tmp_pa
     drag, to_base = action.place_xy - action.grasp_xy, action.stop.arm_base_xy - action.grasp_xy
     assert drag @ to_base > 0.99 * np.linalg.norm(drag) * np.linalg.norm(to_base)
     assert 0.02 < np.linalg.norm(drag) <= 0.35
-    assert ctx.spreading.unfold_passes == {4: 1}
+    assert ctx.spreading.unfold_pulls == {4: 1} and ctx.spreading.unfold_passes == {}
+    # pulls are not lay-backs, but they too are bounded: three per fold
+    for _ in range(5):
+        choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
+    assert ctx.spreading.unfold_pulls == {4: 3} and ctx.spreading.unfold_passes == {}
+    assert [m for _, m in ctx.log.events if "beyond reach" in m] == [
+        "unfold: the fold over feature 4 is still beyond reach after 3 pulls; spreading the rest"
+    ]
 
 
 def clipped_at(polygon, x_max):
