@@ -37,7 +37,7 @@ from ._log import TaskLog
 from ._memory import FeatureMemory, HeldFeature, Sighting
 from ._node import NoRobotError, TaskNode
 from ._spreading import GraspAction, UnfoldAction, choose_grasp, choose_unfold, cloth_state
-from ._spreading_memory import SpreadingMemory
+from ._spreading_memory import SpreadingMemory, UnfoldPass
 from ._survey import SurveyPose
 from ._targets import scene_targets
 from ._tcp_motion import TcpMotion
@@ -58,6 +58,7 @@ __all__ = [
     "TaskNode",
     "TcpMotion",
     "UnfoldAction",
+    "UnfoldPass",
     "WalkPlan",
     "base_mpc",
     "choose_grasp",
