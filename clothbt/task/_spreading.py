@@ -6,7 +6,8 @@ next grasp (`choose_grasp`: anywhere on the perceived cloth, ranked by the follo
 pull-to-reach included) and a folded corner to lay back first (`choose_unfold`). Each
 decision first judges the previous attempt (`clothbt.control.spreading.GraspHistory`), so
 that a grasp that achieved nothing is not repeated and the run gives up when several in a
-row achieved nothing. The pure geometry is `clothbt.control.spreading`'s.
+row achieved nothing; a pass at a fold is judged by the flap it left (`_judge_last_pass`).
+The pure geometry is `clothbt.control.spreading`'s.
 """
 
 from __future__ import annotations
