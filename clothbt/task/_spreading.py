@@ -340,7 +340,7 @@ def _lay_back(task: TaskContext, fold: FoldPlan, stops: list[StandingStop],
     stop, grasp, place = chosen
     height = float(fold.line_distance(grasp[None])[0])
     tip = float(fold.line_distance(fold.tip_xy[None])[0])
-    if height < min(MIN_FLAP_GRASP, 0.5 * tip) or height < min(deeper, tip):
+    if height < min(MIN_FLAP_GRASP, 0.5 * tip) or height < deeper:
         return None
     lift = lift_for(float(np.linalg.norm(place - grasp)))
     return UnfoldAction(fold, stop, grasp, place, lift, pull=False)

@@ -120,11 +120,15 @@ def test_a_folded_corner_is_laid_back_from_a_stop_that_reaches_it(scene_file):
     assert np.linalg.norm(action.place_xy - corner) < np.linalg.norm(action.grasp_xy - corner)
     assert action.lift >= 0.05
     assert ctx.spreading.unfold_passes == {4: 1}
-    # the fourth pass and on stop after the maximum
-    for _ in range(10):
+    # passes that each lay back part of the flap stop after the maximum (five)
+    for leg in (0.18, 0.16, 0.145, 0.13, 0.12, 0.11):
+        folded_corner(ctx, leg)
         if choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth()) is None:
             break
-    assert any("still folded under" in m for _, m in ctx.log.events)
+    assert ctx.spreading.unfold_passes == {4: 5}
+    assert [m for _, m in ctx.log.events] == [
+        "unfold: feature 4 still folded under after 5 passes; spreading the rest"
+    ]
     # nothing folded: no action
     ctx.features.show(4)
     assert choose_unfold(ctx, ctx.observe(), Cloth(rectangle(0.0, -0.1, *SIZE)).cloth()) is None
@@ -180,6 +184,11 @@ def test_the_end_of_a_flap_left_folded_gets_a_pass_of_its_own_after_a_lay_back(s
     np.testing.assert_allclose(action.grasp_xy, action.fold.tip_xy)  # the tip itself
     np.testing.assert_allclose(action.place_xy, corner, atol=0.01)  # to the corner
     assert ctx.spreading.unfold_passes == {4: 2}
+    # that pass at the tip left the end as it was: nothing lies further from the fold line,
+    # so the tip is not grasped again (hard-s1 with the Husky: two passes at one tip)
+    again = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
+    assert again is None or (again.pull and ctx.spreading.unfold_passes == {4: 2})
+    assert any("left it as it was" in m for _, m in ctx.log.events)
 
 
 def test_a_pass_that_left_the_fold_as_it_was_is_not_made_again_there(tmp_path):
