@@ -35,7 +35,8 @@ DRAGGING_RADIUS = 0.06  # m around a grasp whose carry dragged the cloth: not gr
 LAY_BACK_CLOTH_MOTION = 0.04  # m the seen features may move (median) as a flap is laid back
 RESIDUAL_FOLD = 0.0005  # of the cloth's area: the least the end of a flap left folded lacks
 FRUITLESS_PASS = 0.85  # of the flap's area: a lay-back pass that left more did nothing
-DEEPER = 0.02  # m further from the fold line than a pass that did nothing: the next one
+FRUITLESS_RETRIES = 1  # a pass that did nothing is made once more (its grasp may slip)
+DEEPER = 0.02  # m further from the fold line than the passes that did nothing: the next one
 
 
 @dataclass(frozen=True)
@@ -205,7 +206,7 @@ def choose_unfold(
     for fid, seen in zip(ids, visible, strict=True):
         if seen:  # laid back (or never folded): a fold over it later starts afresh
             for kept in (memory.unfold_passes, memory.unfold_pulls, memory.last_pass,
-                         memory.fruitless_depth):  # fmt: skip
+                         memory.fruitless_passes):  # fmt: skip
                 kept.pop(fid, None)
     rest = feature_rest_xy(task, ids)
     features = np.where(visible[:, None], state.feature_xy, 0.0)
@@ -288,24 +289,27 @@ def _pass_at(task: TaskContext, fold: FoldPlan, cloth: ClothObservation) -> Unfo
 
 
 def _judge_last_pass(task: TaskContext, fold: FoldPlan) -> float:
-    """m from the fold line the next lay-back must grasp at least (0: anywhere): further
-    than any pass that left this fold as it was (hard-s1 with the Husky: five passes 4-6 cm
-    from the line of a 22 cm flap, three at one point, laid back nothing). Such a pass is
-    told, and its depth remembered (a pull moves the flap, not the depth it needs)."""
+    """m from the fold line the next lay-back must grasp at least (0: anywhere). A pass that
+    left this fold as it was is told and may be made once more (a grasp on a flap lying on
+    the cloth may slip: hard-s3 with the A1 laid its flap back at the second pass at one
+    point); after that, passes grasp further from the line than any that did nothing
+    (hard-s1 with the Husky: five passes 4-6 cm from the line of a 22 cm flap, three at
+    one point, laid back nothing). Depths, not points, are kept: a pull moves the flap,
+    not the depth it needs."""
     memory = task.spreading
     last = memory.last_pass.pop(fold.feature, None)
+    fruitless = memory.fruitless_passes.setdefault(fold.feature, [])
     if (last is not None and not last.pull and not _dragged(task, last.grasp_xy)
             and fold.flap_area > FRUITLESS_PASS * last.flap_area):  # fmt: skip
-        height = float(fold.line_distance(last.grasp_xy[None])[0])
-        deepest = max(memory.fruitless_depth.get(fold.feature, 0.0), height)
-        memory.fruitless_depth[fold.feature] = deepest
+        fruitless.append(float(fold.line_distance(last.grasp_xy[None])[0]))
+        then = ("once more" if len(fruitless) <= FRUITLESS_RETRIES
+                else "the next grasps further into it")  # fmt: skip
         task.log.event(task.clock.now(), f"unfold: the pass at feature {fold.feature} "
-                       f"{height:.3f} m from the fold line left it as it was (flap "
-                       f"{last.flap_area:.3f} -> {fold.flap_area:.3f} m^2): the next grasps "
-                       "further into it")  # fmt: skip
-    if fold.feature not in memory.fruitless_depth:
+                       f"{fruitless[-1]:.3f} m from the fold line left it as it was (flap "
+                       f"{last.flap_area:.3f} -> {fold.flap_area:.3f} m^2): {then}")  # fmt: skip
+    if len(fruitless) <= FRUITLESS_RETRIES:
         return 0.0
-    return memory.fruitless_depth[fold.feature] + DEEPER
+    return max(fruitless) + DEEPER
 
 
 def _dragged(task: TaskContext, grasp_xy: np.ndarray) -> bool:
