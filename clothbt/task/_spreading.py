@@ -218,13 +218,15 @@ def choose_unfold(
         candidates = [fid for fid in hidden if fid not in skipped]
         fold = find_fold(ids, visible, features, rest, size, cloth.outline_xy, cloth.area_m2,
                          only=candidates)  # fmt: skip
-        laid_back_in_part = [fid for fid in candidates if memory.unfold_passes.get(fid)]
-        if fold is None and laid_back_in_part:
+        worked_on = [fid for fid in candidates
+                     if memory.unfold_passes.get(fid) or memory.unfold_pulls.get(fid)]  # fmt: skip
+        if fold is None and worked_on:
             # a pass that grasped short of the tip leaves the end of the flap folded, its
-            # feature still under it: look again at that corner alone, for the little it lacks
+            # feature still under it, and a pull may leave the flap looking smaller (hard-s4
+            # with the Husky): look again at that corner alone, for the little it lacks
             fold = find_fold(ids, visible, features, rest, size, cloth.outline_xy,
                              cloth.area_m2, min_missing_fraction=RESIDUAL_FOLD,
-                             only=laid_back_in_part)  # fmt: skip
+                             only=worked_on)  # fmt: skip
         if fold is None:
             return None
         action = _pass_at(task, fold, cloth)

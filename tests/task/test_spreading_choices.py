@@ -200,6 +200,18 @@ def test_the_end_of_a_flap_left_folded_gets_a_pass_of_its_own_after_a_lay_back(s
         assert ctx.log.events[-1][1] == told + "; spreading the rest"
 
 
+def test_a_fold_that_looks_small_after_a_pull_is_still_found(scene_file):
+    # a pull at feature 4's fold was made (hard-s4 with the Husky: after it the flap lacked
+    # less than a fold must, and was left with its marker under when pulls were counted
+    # apart from the lay-back passes)
+    ctx = fake_task_context(scene=scene_file)
+    folded_corner(ctx, 0.05)
+    assert choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth()) is None
+    ctx.spreading.unfold_pulls[4] = 1
+    action = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
+    assert action is not None and action.fold.feature == 4
+
+
 def test_a_pass_that_left_the_fold_as_it_was_is_made_once_more_then_further_in(tmp_path):
     # the cloth 5 cm beyond the table's middle: the stops reach 4 cm into the 18 cm flap;
     # a pass there that laid back nothing is made once more (its grasp may have slipped),
