@@ -16,6 +16,7 @@ from ._folders import LOG_NAME, attempts_in, file_log, log_tail, unpack_folder
 from ._plan import RunSpec
 from ._ray_session import RaySession
 from ._record import error_record
+from ._stop_signals import StopSignals
 from ._worker import SweepJob, run_one, write_error_summary
 
 MAX_RETRIES = 1  # Ray re-runs a task once when its worker process dies (system failure)
@@ -44,9 +45,11 @@ def execute_on_ray(
     session: RaySession,
     on_record: OnRecord,
     on_start: Callable[[RunSpec], None] | None = None,
+    stop: StopSignals | None = None,
 ) -> None:
-    """Run every spec; call `on_record` (in this thread) as each one ends. Ctrl-C cancels
-    the runs in flight (their processes are killed) and propagates KeyboardInterrupt."""
+    """Run every spec; call `on_record` (in this thread) as each one ends. Ctrl-C (a
+    KeyboardInterrupt, or `stop.requested` turning true: Ray can swallow the exception)
+    stops the runs in flight in order and propagates KeyboardInterrupt."""
     ray = session.ray
     task = ray.remote(num_cpus=1, max_retries=MAX_RETRIES, retry_exceptions=False)(run_one)
     pending = deque(specs)
@@ -59,6 +62,8 @@ def execute_on_ray(
                 if on_start is not None:
                     on_start(spec)
             ready, _ = ray.wait(list(in_flight), num_returns=1, timeout=0.5)
+            if stop is not None and stop.requested:
+                raise KeyboardInterrupt(stop.received)
             for ref in ready:
                 flight = in_flight.pop(ref)
                 on_record(_collect(ray, ref, flight, job))

@@ -14,7 +14,7 @@ from typing import Any, TextIO
 from ._folders import MARKER
 from ._plan import BadScene, RunSpec, SweepSetupError, plan_from_scene_files, resolve_input
 from ._results import ResultsFile, finished_runs
-from ._sigterm import SigtermAsInterrupt
+from ._stop_signals import StopSignals
 
 DEFAULT_ROBOT = Path("robots/a1_gluon.yaml")
 DEFAULT_TIMEOUT_S = 1800.0
@@ -195,7 +195,7 @@ def _execute(
         progress.finished(record)
 
     ray_log = out_dir / "ray.log"
-    sigterm = SigtermAsInterrupt()
+    stop = StopSignals()
     try:
         # Ray prints worker deaths and warnings on this process's stdout/stderr: into ray.log
         with (
@@ -209,10 +209,10 @@ def _execute(
                 f"at a time; results in {results.path}\n"
             )
             stream.flush()
-            with progress, sigterm:
-                execute_on_ray(pending, job, session, on_record)
+            with progress, stop:
+                execute_on_ray(pending, job, session, on_record, stop=stop)
     except KeyboardInterrupt:
-        return "SIGTERM" if sigterm.received else "SIGINT"
+        return stop.received or "SIGINT"  # SIGINT: also raised before the handler was in
     return None
 
 
