@@ -14,7 +14,9 @@ then reads every run's summary.json and prints, per difficulty and robot:
 - median and p90 of the simulated time (all runs), grasps per run, distinct standing
   positions (stops more than 0.1 m or 10 degrees apart) per run;
 - the failure reasons of the rest (the "nothing more can be done" event, a timeout, or
-  the ground truth that a SUCCESS did not meet).
+  the ground truth that a SUCCESS did not meet);
+- efficiency of the runs that succeeded: the end against the time the cloth first met the
+  tolerance (ground truth), whose ratio the issue asks to be at most 1.2.
 """
 
 from __future__ import annotations
@@ -84,6 +86,7 @@ def report(out: Path) -> None:
           "| sim time median / p90 (s) | grasps per run | distinct stops per run |")  # fmt: skip
     print("|---|---|---:|---:|---:|---:|---:|---:|---:|")
     failures: dict[tuple[str, str], Counter] = {}
+    efficiency: dict[tuple[str, str], list[tuple[float, float]]] = {}  # (end, to tolerance) s
     for difficulty in DIFFICULTIES:
         records = []
         results = out / difficulty / "results.jsonl"
@@ -118,9 +121,30 @@ def report(out: Path) -> None:
             failures[(difficulty, name)] = Counter(
                 reason(s) for (r, s), good in zip(mine, ok, strict=True) if not good
             )
+            efficiency[(difficulty, name)] = [
+                (s["sim_time_s"], s["time_to_tolerance_s"])
+                for (_, s), good in zip(mine, ok, strict=True)
+                if good and s.get("sim_time_s") and s.get("time_to_tolerance_s")
+            ]
     for (difficulty, name), counts in failures.items():
         for why, count in counts.most_common():
             print(f"- {difficulty}, {name}: {count} x {why}")
+    print_efficiency(efficiency)
+
+
+def print_efficiency(efficiency: dict[tuple[str, str], list[tuple[float, float]]]) -> None:
+    """The end against the time to tolerance, over the runs that succeeded."""
+    print("\n| difficulty | robot | runs that succeeded | end / time to tolerance median / p90 "
+          "| within 1.2x | end - time to tolerance median (s) |")  # fmt: skip
+    print("|---|---|---:|---:|---:|---:|")
+    for (difficulty, name), times in efficiency.items():
+        if not times:
+            continue
+        end, to_tolerance = np.array(times).T
+        ratio = end / to_tolerance
+        print(f"| {difficulty} | {name} | {len(times)} | {np.median(ratio):.2f} / "
+              f"{np.percentile(ratio, 90):.2f} | {int(np.sum(ratio <= 1.2))}/{len(times)} | "
+              f"{np.median(end - to_tolerance):.1f} |")  # fmt: skip
 
 
 def main() -> None:
