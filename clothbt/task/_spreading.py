@@ -6,7 +6,8 @@ next grasp (`choose_grasp`: anywhere on the perceived cloth, ranked by the follo
 pull-to-reach included) and a folded corner to lay back first (`choose_unfold`). Each
 decision first judges the previous attempt (`clothbt.control.spreading.GraspHistory`), so
 that a grasp that achieved nothing is not repeated and the run gives up when several in a
-row achieved nothing; a pass at a fold is judged by the flap it left (`_judge_last_pass`).
+row achieved nothing; a pass at a fold that left its flap as it was is told
+(`_tell_fruitless_pass`).
 The pure geometry is `clothbt.control.spreading`'s.
 """
 
@@ -30,13 +31,10 @@ if TYPE_CHECKING:  # the control layer loads on first use: importing clothbt.tas
 MAX_UNFOLD_PASSES = 5  # per hidden feature: a fold laid back in part is smaller each pass
 MAX_UNFOLD_PULLS = 3  # per hidden feature: pulls of the cloth under its fold into reach
 MIN_FLAP_GRASP = 0.04  # m from the fold line: nearer, a pass lays back too little
-PULL_WANT = 0.08  # m from the fold line: the flap point a pull brings into reach
 DRAGGING_RADIUS = 0.06  # m around a grasp whose carry dragged the cloth: not grasped again
 LAY_BACK_CLOTH_MOTION = 0.04  # m the seen features may move (median) as a flap is laid back
 RESIDUAL_FOLD = 0.0005  # of the cloth's area: the least the end of a flap left folded lacks
 FRUITLESS_PASS = 0.85  # of the flap's area: a lay-back pass that left more did nothing
-FRUITLESS_RETRIES = 1  # a pass that did nothing is made once more (its grasp may slip)
-DEEPER = 0.02  # m further from the fold line than the passes that did nothing: the next one
 
 
 @dataclass(frozen=True)
@@ -205,8 +203,7 @@ def choose_unfold(
     ids = state.feature_ids
     for fid, seen in zip(ids, visible, strict=True):
         if seen:  # laid back (or never folded): a fold over it later starts afresh
-            for kept in (memory.unfold_passes, memory.unfold_pulls, memory.last_pass,
-                         memory.fruitless_passes):  # fmt: skip
+            for kept in (memory.unfold_passes, memory.unfold_pulls, memory.last_pass):
                 kept.pop(fid, None)
     rest = feature_rest_xy(task, ids)
     features = np.where(visible[:, None], state.feature_xy, 0.0)
@@ -264,20 +261,15 @@ def _pass_at(task: TaskContext, fold: FoldPlan, cloth: ClothObservation) -> Unfo
                            "the rest")  # fmt: skip
         return None
     stops = memory.stops(task)
-    deeper = _judge_last_pass(task, fold)
-    action = _lay_back(task, fold, stops, deeper=deeper)
+    _tell_fruitless_pass(task, fold)
+    action = _lay_back(task, fold, stops)
     pulls = memory.unfold_pulls.get(fold.feature, 0)
     if action is None and pulls < MAX_UNFOLD_PULLS:
-        action = _pull_nearer(task, fold, stops, cloth, want=max(PULL_WANT, deeper + DEEPER))
+        action = _pull_nearer(task, fold, stops, cloth)
     if action is None and pulls >= MAX_UNFOLD_PULLS:
         if memory.report_once(f"pulls {fold.feature}"):
             task.log.event(now, f"unfold: the fold over feature {fold.feature} is still beyond "
                            f"reach after {pulls} pulls; spreading the rest")  # fmt: skip
-        return None
-    if action is None and deeper > 0.0 and _lay_back(task, fold, stops):
-        if memory.report_once(f"fruitless {fold.feature}"):
-            task.log.event(now, f"unfold: the flap over feature {fold.feature} is reached only "
-                           "where passes left it as it was; spreading the rest")  # fmt: skip
         return None
     if action is None and memory.dragging_grasps and _lay_back(task, fold, stops, False):
         if memory.report_once(f"dragging {fold.feature}"):
@@ -290,28 +282,23 @@ def _pass_at(task: TaskContext, fold: FoldPlan, cloth: ClothObservation) -> Unfo
     return action
 
 
-def _judge_last_pass(task: TaskContext, fold: FoldPlan) -> float:
-    """m from the fold line the next lay-back must grasp at least (0: anywhere). A pass that
-    left this fold as it was is told and may be made once more (a grasp on a flap lying on
-    the cloth may slip: hard-s3 with the A1 laid its flap back at the second pass at one
-    point); after that, passes grasp further from the line than any that did nothing
-    (hard-s1 with the Husky: five passes 4-6 cm from the line of a 22 cm flap, three at
-    one point, laid back nothing). Depths, not points, are kept: a pull moves the flap,
-    not the depth it needs."""
+def _tell_fruitless_pass(task: TaskContext, fold: FoldPlan) -> None:
+    """Tell when the last pass at this fold left it as it was (or made it larger). Only
+    told: the next pass is chosen as the first was. Sending the passes after two such
+    further into the flap, or pulling the cloth so that a deeper point came into reach,
+    was tried: it turned no failed hard scene into a success and failed hard-s2 with the
+    A1 (README, "A pass that left its fold as it was")."""
     memory = task.spreading
     last = memory.last_pass.pop(fold.feature, None)
-    fruitless = memory.fruitless_passes.setdefault(fold.feature, [])
+    latest = memory.history.attempts[-1] if memory.history.attempts else None
+    if latest is None or latest.kind != "unfold" or latest.feature != fold.feature:
+        return  # other grasps came between: the flap is not that pass's doing alone
     if (last is not None and not last.pull and not _dragged(task, last.grasp_xy)
             and fold.flap_area > FRUITLESS_PASS * last.flap_area):  # fmt: skip
-        fruitless.append(float(fold.line_distance(last.grasp_xy[None])[0]))
-        then = ("once more" if len(fruitless) <= FRUITLESS_RETRIES
-                else "the next grasps further into it")  # fmt: skip
+        height = float(fold.line_distance(last.grasp_xy[None])[0])
         task.log.event(task.clock.now(), f"unfold: the pass at feature {fold.feature} "
-                       f"{fruitless[-1]:.3f} m from the fold line left it as it was (flap "
-                       f"{last.flap_area:.3f} -> {fold.flap_area:.3f} m^2): {then}")  # fmt: skip
-    if len(fruitless) <= FRUITLESS_RETRIES:
-        return 0.0
-    return max(fruitless) + DEEPER
+                       f"{height:.3f} m from the fold line left it as it was (flap "
+                       f"{last.flap_area:.3f} -> {fold.flap_area:.3f} m^2)")  # fmt: skip
 
 
 def _dragged(task: TaskContext, grasp_xy: np.ndarray) -> bool:
@@ -326,7 +313,7 @@ def _on_table_top(task: TaskContext, inset: float) -> Callable[[np.ndarray], np.
 
 
 def _lay_back(task: TaskContext, fold: FoldPlan, stops: list[StandingStop],
-              avoid_dragging: bool = True, deeper: float = 0.0) -> UnfoldAction | None:  # fmt: skip
+              avoid_dragging: bool = True) -> UnfoldAction | None:  # fmt: skip
     from ..control.spreading import flap_grasp, lift_for
 
     # where the corner belongs, which may be at the table's edge; not where a carry dragged
@@ -346,20 +333,19 @@ def _lay_back(task: TaskContext, fold: FoldPlan, stops: list[StandingStop],
     stop, grasp, place = chosen
     height = float(fold.line_distance(grasp[None])[0])
     tip = float(fold.line_distance(fold.tip_xy[None])[0])
-    if height < min(MIN_FLAP_GRASP, 0.5 * tip) or height < deeper:
+    if height < min(MIN_FLAP_GRASP, 0.5 * tip):
         return None
     lift = lift_for(float(np.linalg.norm(place - grasp)))
     return UnfoldAction(fold, stop, grasp, place, lift, pull=False)
 
 
 def _pull_nearer(
-    task: TaskContext, fold: FoldPlan, stops: list[StandingStop], cloth: ClothObservation,
-    want: float,
-) -> UnfoldAction | None:  # fmt: skip
+    task: TaskContext, fold: FoldPlan, stops: list[StandingStop], cloth: ClothObservation
+) -> UnfoldAction | None:
     from ..control.spreading import pull_fold_into_reach
 
     chosen = pull_fold_into_reach(fold, stops, cloth.outline_xy, _on_table_top(task, 0.02),
-                                  model=task.spreading.model, want=want)  # fmt: skip
+                                  model=task.spreading.model)  # fmt: skip
     if chosen is None:
         return None
     stop, grasp, drag = chosen

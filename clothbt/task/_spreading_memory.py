@@ -27,15 +27,14 @@ class SpreadingMemory:
     """What the spreading decisions keep across a run (`TaskContext.spreading`): the
     standing stops (built on first use), the grasp history (`GraspHistory`), the follow
     model and the planner's settings; per hidden feature, the unfolding passes (lay-backs)
-    and pulls made, the last of them (`UnfoldPass`: judged by the next) and how far from
-    the fold line (m) each pass that left its fold as it was grasped; the grasp
-    points (2,) m whose carry dragged the cloth instead of turning a flap over (not grasped
-    for a flap again), and the conditions already told as events."""
+    and pulls made and the last of them (`UnfoldPass`: the next look tells whether it left
+    the fold as it was); the grasp points (2,) m whose carry dragged the cloth instead of
+    turning a flap over (not grasped for a flap again), and the conditions already told as
+    events."""
 
     unfold_passes: dict[int, int] = field(default_factory=dict)
     unfold_pulls: dict[int, int] = field(default_factory=dict)
     last_pass: dict[int, UnfoldPass] = field(default_factory=dict)
-    fruitless_passes: dict[int, list[float]] = field(default_factory=dict)
     dragging_grasps: list[np.ndarray] = field(default_factory=list)
     reported: set[str] = field(default_factory=set)
     _history: GraspHistory | None = None

@@ -9,6 +9,7 @@ import pytest
 import yaml
 
 from clothbt.adapters import ClothObservation
+from clothbt.control.spreading import Attempt
 from clothbt.control.spreading.polygon import contains, sample_inside
 from clothbt.task import NothingToFix, choose_grasp, choose_unfold
 from clothbt.testing import fake_task_context
@@ -184,20 +185,16 @@ def test_the_end_of_a_flap_left_folded_gets_a_pass_of_its_own_after_a_lay_back(s
     np.testing.assert_allclose(action.grasp_xy, action.fold.tip_xy)  # the tip itself
     np.testing.assert_allclose(action.place_xy, corner, atol=0.01)  # to the corner
     assert ctx.spreading.unfold_passes == {4: 2}
-    # that pass at the tip left the end as it was, and so did the one more: nothing lies
-    # further from the fold line, so the tip is not grasped again (hard-s1 with the Husky)
+    # that pass at the tip left the end as it was: it is told, and the tip is grasped again
+    # (its grasp may have slipped), up to the passes' limit
     retry = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
     assert retry is not None and not retry.pull
     np.testing.assert_allclose(retry.grasp_xy, action.grasp_xy)
-    again = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
-    assert again is None or (again.pull and ctx.spreading.unfold_passes == {4: 3})
-    assert [m.split(": ")[-1] for _, m in ctx.log.events if "the pass at" in m] == [
-        "once more",
-        "the next grasps further into it",
+    tip_height = float(action.fold.line_distance(action.grasp_xy[None])[0])
+    assert [m for _, m in ctx.log.events if "the pass at" in m] == [
+        f"unfold: the pass at feature 4 {tip_height:.3f} m from the fold line left it as it "
+        f"was (flap {action.fold.flap_area:.3f} -> {retry.fold.flap_area:.3f} m^2)"
     ]
-    if again is None:
-        told = "unfold: the flap over feature 4 is reached only where passes left it as it was"
-        assert ctx.log.events[-1][1] == told + "; spreading the rest"
 
 
 def test_a_fold_that_looks_small_after_a_pull_is_still_found(scene_file):
@@ -212,37 +209,39 @@ def test_a_fold_that_looks_small_after_a_pull_is_still_found(scene_file):
     assert action is not None and action.fold.feature == 4
 
 
-def test_a_pass_that_left_the_fold_as_it_was_is_made_once_more_then_further_in(tmp_path):
+def test_a_pass_that_left_the_fold_as_it_was_is_told_and_made_again(tmp_path):
     # the cloth 5 cm beyond the table's middle: the stops reach 4 cm into the 18 cm flap;
-    # a pass there that laid back nothing is made once more (its grasp may have slipped),
-    # then followed by one further into the flap, or by a pull that brings that into reach
-    # (hard-s1 with the Husky: five passes, three at one point)
+    # a pass there that laid back nothing is told, and made again (its grasp may have
+    # slipped: hard-s3 with the A1 laid its flap back at the second pass at one point)
     ctx = fake_task_context(scene=write_scene(tmp_path, cloth_y=0.05))
     folded_corner(ctx, 0.25, cy=0.05)
     first = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
     assert first is not None and not first.pull
     first_height = float(first.fold.line_distance(first.grasp_xy[None])[0])
     assert first_height < 0.05
-    retry = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())  # the fold as it was
-    assert retry is not None and not retry.pull
-    np.testing.assert_allclose(retry.grasp_xy, first.grasp_xy)
-    third = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())  # still as it was
+    for _ in range(2):  # the fold as it was, twice
+        again = choose_unfold(ctx, ctx.observe(), ctx.cloth.cloth())
+        assert again is not None and not again.pull
+        np.testing.assert_allclose(again.grasp_xy, first.grasp_xy)
     told = [m for _, m in ctx.log.events if "left it as it was" in m]
     assert told == [f"unfold: the pass at feature 4 {first_height:.3f} m from the fold line "
-                    f"left it as it was (flap 0.031 -> 0.031 m^2): {then}"
-                    for then in ("once more", "the next grasps further into it")]  # fmt: skip
-    assert third is not None
-    if not third.pull:
-        assert third.fold.line_distance(third.grasp_xy[None])[0] >= first_height + 0.02
-    assert ctx.spreading.fruitless_passes == {4: [pytest.approx(first_height)] * 2}
-    # a pass that shrank the flap is no such pass: the next one may grasp anywhere
+                    "left it as it was (flap 0.031 -> 0.031 m^2)"] * 2  # fmt: skip
+    assert ctx.spreading.unfold_passes == {4: 3}
+    # a grasp between the pass and the next look: the flap is not the pass's doing alone
+    ctx3 = fake_task_context(scene=write_scene(tmp_path, cloth_y=0.05))
+    folded_corner(ctx3, 0.25, cy=0.05)
+    assert choose_unfold(ctx3, ctx3.observe(), ctx3.cloth.cloth()) is not None
+    ctx3.spreading.history.judge(0.0, hidden_now=1)  # the pass, then a spreading grasp
+    ctx3.spreading.history.start(Attempt(np.zeros(2), np.zeros(2), cost_before=0.0))
+    assert choose_unfold(ctx3, ctx3.observe(), ctx3.cloth.cloth()) is not None
+    assert not any("left it as it was" in m for _, m in ctx3.log.events)
+    # a pass that shrank the flap is no such pass
     ctx2 = fake_task_context(scene=write_scene(tmp_path, cloth_y=0.05))
     folded_corner(ctx2, 0.25, cy=0.05)
     assert choose_unfold(ctx2, ctx2.observe(), ctx2.cloth.cloth()) is not None
     folded_corner(ctx2, 0.21, cy=0.05)  # 70 % of the flap left
     assert choose_unfold(ctx2, ctx2.observe(), ctx2.cloth.cloth()) is not None
     assert not any("left it as it was" in m for _, m in ctx2.log.events)
-    assert ctx2.spreading.fruitless_passes == {4: []}
 
 
 def test_a_fold_beyond_reach_is_first_pulled_nearer_by_the_cloth_under_it(tmp_path):
