@@ -203,8 +203,10 @@ def choose_unfold(
     ids = state.feature_ids
     for fid, seen in zip(ids, visible, strict=True):
         if seen:  # laid back (or never folded): a fold over it later starts afresh
-            for kept in (memory.unfold_passes, memory.unfold_pulls, memory.last_pass):
-                kept.pop(fid, None)
+            memory.unfold_passes.pop(fid, None)
+            memory.unfold_pulls.pop(fid, None)
+            if memory.last_pass is not None and memory.last_pass.feature == fid:
+                memory.last_pass = None
     rest = feature_rest_xy(task, ids)
     features = np.where(visible[:, None], state.feature_xy, 0.0)
     width, depth = task.scene.cloth.size
@@ -230,8 +232,8 @@ def choose_unfold(
         if action is not None:
             counts = memory.unfold_pulls if action.pull else memory.unfold_passes
             counts[fold.feature] = counts.get(fold.feature, 0) + 1
-            memory.last_pass[fold.feature] = UnfoldPass(action.grasp_xy.copy(), fold.flap_area,
-                                                        action.pull)  # fmt: skip
+            memory.last_pass = UnfoldPass(fold.feature, action.grasp_xy.copy(), fold.flap_area,
+                                          action.pull)  # fmt: skip
             aim = memory.settings(task).aim * state.tolerance
             memory.history.start(Attempt(
                 action.grasp_xy.copy(), action.stop.xy, task_cost(state.errors()[visible], aim),
@@ -289,11 +291,13 @@ def _tell_fruitless_pass(task: TaskContext, fold: FoldPlan) -> None:
     was tried: it turned no failed hard scene into a success and failed hard-s2 with the
     A1 (README, "A pass that left its fold as it was")."""
     memory = task.spreading
-    last = memory.last_pass.pop(fold.feature, None)
-    latest = memory.history.attempts[-1] if memory.history.attempts else None
-    if latest is None or latest.kind != "unfold" or latest.feature != fold.feature:
-        return  # other grasps came between: the flap is not that pass's doing alone
-    if (last is not None and not last.pull and not _dragged(task, last.grasp_xy)
+    last = memory.last_pass
+    if last is None or last.feature != fold.feature:
+        return
+    memory.last_pass = None
+    if memory.history.attempts[-1].kind != "unfold":
+        return  # other grasps came after it: the flap is not that pass's doing alone
+    if (not last.pull and not _dragged(task, last.grasp_xy)
             and fold.flap_area > FRUITLESS_PASS * last.flap_area):  # fmt: skip
         height = float(fold.line_distance(last.grasp_xy[None])[0])
         task.log.event(task.clock.now(), f"unfold: the pass at feature {fold.feature} "

@@ -14,9 +14,11 @@ if TYPE_CHECKING:  # the control layer loads on first use: importing clothbt.tas
 
 @dataclass(frozen=True)
 class UnfoldPass:
-    """A pass made at a fold: where it grasped (m, world), the flap's area before (m^2),
-    and whether it pulled the cloth under the fold (which leaves the flap as it is)."""
+    """A pass made at a fold: the hidden feature it was for, where it grasped (m, world),
+    the flap's area before (m^2), and whether it pulled the cloth under the fold (which
+    leaves the flap as it is)."""
 
+    feature: int
     grasp_xy: np.ndarray
     flap_area: float
     pull: bool
@@ -27,14 +29,14 @@ class SpreadingMemory:
     """What the spreading decisions keep across a run (`TaskContext.spreading`): the
     standing stops (built on first use), the grasp history (`GraspHistory`), the follow
     model and the planner's settings; per hidden feature, the unfolding passes (lay-backs)
-    and pulls made and the last of them (`UnfoldPass`: the next look tells whether it left
-    the fold as it was); the grasp points (2,) m whose carry dragged the cloth instead of
+    and pulls made; the last pass (`UnfoldPass`: the next look tells whether it left the
+    fold as it was); the grasp points (2,) m whose carry dragged the cloth instead of
     turning a flap over (not grasped for a flap again), and the conditions already told as
     events."""
 
     unfold_passes: dict[int, int] = field(default_factory=dict)
     unfold_pulls: dict[int, int] = field(default_factory=dict)
-    last_pass: dict[int, UnfoldPass] = field(default_factory=dict)
+    last_pass: UnfoldPass | None = None
     dragging_grasps: list[np.ndarray] = field(default_factory=list)
     reported: set[str] = field(default_factory=set)
     _history: GraspHistory | None = None
