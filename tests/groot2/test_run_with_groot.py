@@ -159,7 +159,9 @@ def hold_a_breakpoint(request: RunRequest, uid_of, hold_s: float) -> tuple:
         deadline = time.monotonic() + 300
         while not recorder.paused() and worker.is_alive() and time.monotonic() < deadline:
             time.sleep(0.01)
-        assert recorder.paused(), f"the breakpoint was not reached: {result}"
+        if not recorder.paused() and not worker.is_alive():
+            raise RunEndedFirst(f"the run ended before reaching the breakpoint: {result}")
+        assert recorder.paused(), f"the breakpoint was not reached in 300 s: {result}"
         paused_at = len(recorder.ticks)
         time.sleep(hold_s)
         assert len(recorder.ticks) == paused_at  # no tick while paused
@@ -200,7 +202,7 @@ def assert_clock_held(recorder: Recorder, hold_s: float) -> None:
 def test_a_breakpoint_freezes_the_run_clock_and_the_tick_watchdog(tmp_path):
     tree = tmp_path / "loop.xml"
     tree.write_text(LOOP)
-    max_ticks = 1_000
+    max_ticks = 5_000  # about 1 s of wall time: the test pauses it after its 3rd tick
     for _ in range(5):
         request = RunRequest(tree_file=tree, backend="none", clock="sim", rate_hz=100,
                              max_ticks=max_ticks, groot_port=free_port(), tick_timeout_s=0.3,
